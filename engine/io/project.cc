@@ -1,0 +1,147 @@
+#include "io/project.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "study/study.h"
+
+namespace ew::io {
+
+namespace {
+
+Model ParseModel(const JsonReader& m) {
+  Model model;
+  model.type = m.Required("type").OneOf({"statespace"});
+  m.RejectUnknownKeys({"type", "A", "B", "C", "D", "input_names", "output_names", "state_names",
+                       "description"});
+  lti::StateSpace& ss = model.state_space;
+  ss.A = m.Required("A").Matrix();
+  if (ss.A.rows() != ss.A.cols())
+    throw InputError(m.path() + ".A", "a square matrix",
+                     "a " + std::to_string(ss.A.rows()) + "x" + std::to_string(ss.A.cols()) +
+                         " matrix");
+  const long n = ss.A.rows();
+  ss.B = m.Required("B").Matrix(n, -1);
+  ss.C = m.Required("C").Matrix(-1, n);
+  if (auto d = m.Optional("D")) {
+    ss.D = d->Matrix(ss.C.rows(), ss.B.cols());
+  } else {
+    ss.D = Eigen::MatrixXd::Zero(ss.C.rows(), ss.B.cols());
+  }
+  ss.Validate(m.path());
+  auto names = [&](const char* key, long count, std::vector<std::string>& out) {
+    if (auto r = m.Optional(key)) {
+      out = r->StringArray();
+      if ((long)out.size() != count)
+        throw InputError(r->path(), std::to_string(count) + " names",
+                         std::to_string(out.size()) + " names");
+    }
+  };
+  names("input_names", ss.inputs(), model.input_names);
+  names("output_names", ss.outputs(), model.output_names);
+  names("state_names", ss.states(), model.state_names);
+  return model;
+}
+
+}  // namespace
+
+const StudySpec* Project::FindStudy(const std::string& n) const {
+  for (const auto& s : studies)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
+Project ParseProject(const std::string& text, const std::string& source_name) {
+  Project p;
+  p.document = ParseJsonText(text, source_name);
+  JsonReader root(p.document, "");
+  if (!root.IsObject()) root.Fail("a project object {\"eigenwork\": 1, ...}");
+  root.RejectUnknownKeys({"eigenwork", "name", "description", "model", "studies"});
+  long long version = root.Required("eigenwork").Integer();
+  if (version != kProjectFormatVersion)
+    throw InputError("eigenwork", "format version " + std::to_string(kProjectFormatVersion),
+                     std::to_string(version));
+  p.name = root.Required("name").String();
+  if (auto d = root.Optional("description")) p.description = d->String();
+  p.model = ParseModel(root.Required("model"));
+
+  if (auto studies = root.Optional("studies")) {
+    size_t n = studies->ArraySize();
+    static const std::regex kName("[A-Za-z0-9_][A-Za-z0-9_.-]*");
+    for (size_t i = 0; i < n; ++i) {
+      JsonReader s = studies->At(i);
+      s.RejectUnknownKeys({"name", "type", "settings", "figures", "description"});
+      StudySpec spec;
+      spec.path = s.path();
+      JsonReader name = s.Required("name");
+      spec.name = name.String();
+      if (!std::regex_match(spec.name, kName) || spec.name.size() > 64)
+        name.Fail("a study name of letters, digits, '_', '-', '.' (at most 64, used as a folder)");
+      if (p.FindStudy(spec.name)) name.Fail("a study name not used before");
+      JsonReader type = s.Required("type");
+      const StudyType* st = FindStudyType(type.String());
+      if (!st) {
+        std::string list;
+        for (const auto& t : StudyTypes()) list += (list.empty() ? "\"" : ", \"") + t.type + "\"";
+        type.Fail("a study type (one of " + list + ")");
+      }
+      spec.type = st->type;
+      static const Json kEmpty = Json::object();
+      if (auto settings = s.Optional("settings")) {
+        if (!settings->IsObject()) settings->Fail("an object of settings");
+        spec.settings = settings->value();
+      } else {
+        spec.settings = Json::object();
+      }
+      JsonReader settings_reader(spec.settings, s.path() + ".settings");
+      settings_reader.RejectUnknownKeys(st->settings_keys);
+      st->validate(p, settings_reader);
+      if (auto figs = s.Optional("figures")) {
+        spec.figures = figs->StringArray();
+        for (size_t k = 0; k < spec.figures.size(); ++k) {
+          bool known = false;
+          for (const auto& f : st->figures) known = known || f == spec.figures[k];
+          if (!known) {
+            std::string list;
+            for (const auto& f : st->figures) list += (list.empty() ? "\"" : ", \"") + f + "\"";
+            figs->At(k).Fail("a figure of study type \"" + st->type + "\" (" + list + ")");
+          }
+        }
+      }
+      p.studies.push_back(std::move(spec));
+    }
+  }
+  return p;
+}
+
+std::string ReadTextFile(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, std::string("cannot open the file (") + std::strerror(errno) + ")");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Project LoadProjectFile(const std::string& file) { return ParseProject(ReadTextFile(file), file); }
+
+std::string SerializeProject(const Project& project) { return project.document.dump(2) + "\n"; }
+
+void WriteFileAtomic(const std::string& file, const std::string& text) {
+  const std::string tmp = file + ".tmp-eigenwork";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw InputError(file, std::string("cannot write (") + std::strerror(errno) + ")");
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = (std::fflush(f) == 0) && ok;
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok || std::rename(tmp.c_str(), file.c_str()) != 0) {
+    std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw InputError(file, "cannot write (" + why + ")");
+  }
+}
+
+}  // namespace ew::io

@@ -1,0 +1,51 @@
+// Project files (docs/schema.md): {"eigenwork": 1, "name", "description", "model", "studies"}.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/json_reader.h"
+#include "lti/state_space.h"
+
+namespace ew::io {
+
+/// The model of a project. Every model type produces, among others, a state-space model.
+struct Model {
+  std::string type;  // "statespace"
+  lti::StateSpace state_space;
+  std::vector<std::string> input_names, output_names, state_names;
+};
+
+struct StudySpec {
+  std::string name;
+  std::string type;
+  Json settings;                     // validated against the study type at load time
+  std::vector<std::string> figures;  // names of the figures to produce (empty = all)
+  std::string path;                  // JSON path, e.g. "studies[0]", for messages
+};
+
+struct Project {
+  std::string name;
+  std::string description;
+  Model model;
+  std::vector<StudySpec> studies;
+  Json document;  // the validated document as read; Save writes it back
+
+  const StudySpec* FindStudy(const std::string& name) const;
+};
+
+constexpr int kProjectFormatVersion = 1;
+
+/// Parses and validates a project. Throws ew::InputError naming the JSON path on any problem.
+Project ParseProject(const std::string& text, const std::string& source_name);
+/// Reads a file and parses it; an unreadable file is an InputError naming the file.
+Project LoadProjectFile(const std::string& file);
+/// The project as text (2-space indented JSON).
+std::string SerializeProject(const Project& project);
+
+/// Writes `text` to `file` atomically (temporary file in the same folder, flushed, renamed).
+/// Throws ew::InputError (path = the file) if it cannot.
+void WriteFileAtomic(const std::string& file, const std::string& text);
+std::string ReadTextFile(const std::string& file);
+
+}  // namespace ew::io

@@ -1,0 +1,149 @@
+#include "lti/frequency_response.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ew::lti {
+
+FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : D_(sys.D) {
+  const long n = sys.states();
+  if (n == 0) {
+    H_.resize(0, 0);
+    Bt_.resize(0, sys.inputs());
+    Ct_.resize(sys.outputs(), 0);
+    return;
+  }
+  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(sys.A);
+  H_ = hd.matrixH();
+  Eigen::MatrixXd Q = hd.matrixQ();
+  Bt_ = Q.transpose() * sys.B;
+  Ct_ = sys.C * Q;
+}
+
+Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
+  using C = std::complex<double>;
+  const long n = H_.rows();
+  const long m = Bt_.cols();
+  Eigen::MatrixXcd G = D_.cast<C>();
+  if (n == 0) return G;
+  // Solve (jωI − H) X = Bt by Gaussian elimination with partial pivoting restricted to the one
+  // subdiagonal of the Hessenberg form.
+  Eigen::MatrixXcd M = (-H_).cast<C>();
+  M.diagonal().array() += C(0.0, omega);
+  Eigen::MatrixXcd X = Bt_.cast<C>();
+  for (long k = 0; k + 1 < n; ++k) {
+    if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
+      M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
+      X.row(k).swap(X.row(k + 1));
+    }
+    if (M(k, k) == C(0.0)) continue;  // column already zero below the diagonal or singular
+    C l = M(k + 1, k) / M(k, k);
+    M.row(k + 1).segment(k, n - k) -= l * M.row(k).segment(k, n - k);
+    X.row(k + 1) -= l * X.row(k);
+  }
+  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
+  for (long k = n - 1; k >= 0; --k) {
+    if (std::abs(M(k, k)) <= 1e3 * std::numeric_limits<double>::epsilon() * scale) {
+      // jω is a pole: the response is unbounded.
+      const double inf = std::numeric_limits<double>::infinity();
+      return Eigen::MatrixXcd::Constant(G.rows(), G.cols(), C(inf, 0.0));
+    }
+    for (long j = 0; j < m; ++j) {
+      C s = X(k, j);
+      for (long c = k + 1; c < n; ++c) s -= M(k, c) * X(c, j);
+      X(k, j) = s / M(k, k);
+    }
+  }
+  G.noalias() += Ct_.cast<C>() * X;
+  return G;
+}
+
+std::pair<double, double> DefaultFrequencyRange(const StateSpace& sys) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const auto& p : DescribePoles(Poles(sys))) {
+    if (p.natural_frequency <= 1e-12) continue;
+    lo = std::min(lo, p.natural_frequency);
+    hi = std::max(hi, p.natural_frequency);
+  }
+  if (!(hi > 0)) return {1e-2, 1e2};
+  return {std::pow(10.0, std::floor(std::log10(lo)) - 1.0),
+          std::pow(10.0, std::ceil(std::log10(hi)) + 1.0)};
+}
+
+std::vector<double> AdaptiveFrequencyGrid(const StateSpace& sys, double w_min, double w_max,
+                                          int points) {
+  std::vector<double> w;
+  w.reserve(points + 64);
+  const double l0 = std::log10(w_min), l1 = std::log10(w_max);
+  for (int i = 0; i < points; ++i)
+    w.push_back(std::pow(10.0, l0 + (l1 - l0) * i / std::max(1, points - 1)));
+  for (const auto& p : DescribePoles(Poles(sys))) {
+    if (p.pole.imag() <= 0.0) continue;  // one of each conjugate pair
+    const double wn = p.natural_frequency;
+    const double zeta = std::max(p.damping, 1e-6);
+    if (zeta >= 0.3) continue;  // the base grid resolves well damped poles
+    // Peak of a second-order resonance lies at ωn·√(1 − 2ζ²); its half-power width is ≈ 2ζωn.
+    for (int k = -8; k <= 8; ++k) {
+      double wk = wn * (1.0 + 0.25 * k * zeta);
+      if (wk >= w_min && wk <= w_max) w.push_back(wk);
+    }
+    for (int k = -3; k <= 3; ++k) {
+      double wk = wn * (1.0 + 3.0 * k * zeta);
+      if (wk >= w_min && wk <= w_max) w.push_back(wk);
+    }
+  }
+  std::sort(w.begin(), w.end());
+  w.erase(std::unique(w.begin(), w.end(),
+                      [](double a, double b) { return std::fabs(a - b) <= 1e-12 * b; }),
+          w.end());
+  return w;
+}
+
+BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double>& omega) {
+  FrequencyResponseEvaluator eval(sys);
+  BodeData d;
+  d.omega = omega;
+  d.magnitude_db.reserve(omega.size());
+  d.phase_deg.reserve(omega.size());
+  double prev = 0.0;
+  for (size_t i = 0; i < omega.size(); ++i) {
+    std::complex<double> g = eval.Evaluate(omega[i])(out, in);
+    double mag = std::abs(g);
+    d.magnitude_db.push_back(std::isfinite(mag) ? 20.0 * std::log10(mag)
+                                                : std::numeric_limits<double>::infinity());
+    double ph = std::isfinite(mag) ? std::arg(g) * 180.0 / M_PI : prev;
+    if (i > 0) ph -= 360.0 * std::round((ph - prev) / 360.0);
+    d.phase_deg.push_back(ph);
+    prev = ph;
+  }
+  return d;
+}
+
+std::pair<double, double> PeakGain(const StateSpace& sys, long out, long in,
+                                   const std::vector<double>& omega) {
+  FrequencyResponseEvaluator eval(sys);
+  auto gain = [&](double w) { return std::abs(eval.Evaluate(w)(out, in)); };
+  if (omega.empty()) return {gain(0.0), 0.0};
+  size_t best = 0;
+  double best_gain = -1.0;
+  for (size_t i = 0; i < omega.size(); ++i) {
+    double g = gain(omega[i]);
+    if (g > best_gain) { best_gain = g; best = i; }
+  }
+  if (!std::isfinite(best_gain) || omega.size() < 3) return {best_gain, omega[best]};
+  double a = std::log(omega[best > 0 ? best - 1 : 0]);
+  double b = std::log(omega[std::min(best + 1, omega.size() - 1)]);
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - r * (b - a), e = a + r * (b - a);
+  double gc = gain(std::exp(c)), ge = gain(std::exp(e));
+  for (int it = 0; it < 80 && (b - a) > 1e-13; ++it) {
+    if (gc > ge) { b = e; e = c; ge = gc; c = b - r * (b - a); gc = gain(std::exp(c)); }
+    else { a = c; c = e; gc = ge; e = a + r * (b - a); ge = gain(std::exp(e)); }
+  }
+  double wm = std::exp(0.5 * (a + b)), gm = gain(wm);
+  if (gm >= best_gain) return {gm, wm};
+  return {best_gain, omega[best]};
+}
+
+}  // namespace ew::lti

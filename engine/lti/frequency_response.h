@@ -1,0 +1,51 @@
+// Frequency response G(jω) = C (jωI − A)⁻¹ B + D, evaluated through one Hessenberg reduction of
+// A so that each frequency costs O(n² m) instead of a dense O(n³) solve.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "lti/state_space.h"
+
+namespace ew::lti {
+
+class FrequencyResponseEvaluator {
+ public:
+  explicit FrequencyResponseEvaluator(const StateSpace& sys);
+  /// G(jω), outputs x inputs. Entries are ±inf when jω is (numerically) a pole.
+  Eigen::MatrixXcd Evaluate(double omega) const;
+
+ private:
+  Eigen::MatrixXd H_;   // Qᵀ A Q, upper Hessenberg
+  Eigen::MatrixXd Bt_;  // Qᵀ B
+  Eigen::MatrixXd Ct_;  // C Q
+  Eigen::MatrixXd D_;
+};
+
+/// Bode data of one SISO channel on a frequency grid [rad/s].
+struct BodeData {
+  std::vector<double> omega;          // rad/s, increasing
+  std::vector<double> magnitude_db;   // 20 log10 |G|
+  std::vector<double> phase_deg;      // unwrapped, continuous along the grid
+};
+
+/// Log-spaced grid on [w_min, w_max] with `points` points, refined around every lightly damped
+/// pole inside the range so that resonance peaks are resolved (a pole with damping ζ gets points
+/// at ωn·(1 + kζ), k in [−8, 8]), sorted and without duplicates.
+std::vector<double> AdaptiveFrequencyGrid(const StateSpace& sys, double w_min, double w_max,
+                                          int points);
+
+/// A frequency range that shows every pole and zero-free decade of interest: two decades below
+/// the smallest nonzero pole magnitude to two above the largest (1e-2..1e2 for a static gain).
+std::pair<double, double> DefaultFrequencyRange(const StateSpace& sys);
+
+/// Bode data of channel (out, in) on the given grid. Phase unwrapping assumes the grid resolves
+/// the phase (AdaptiveFrequencyGrid does for lightly damped poles).
+BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double>& omega);
+
+/// Largest gain |G_out,in(jω)| on the grid, refined by golden-section search between the grid
+/// neighbours of the largest sample. Returns {gain, omega}.
+std::pair<double, double> PeakGain(const StateSpace& sys, long out, long in,
+                                   const std::vector<double>& omega);
+
+}  // namespace ew::lti

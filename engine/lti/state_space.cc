@@ -1,0 +1,73 @@
+#include "lti/state_space.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/input_error.h"
+
+namespace ew::lti {
+
+namespace {
+void RequireFinite(const Eigen::MatrixXd& m, const std::string& path) {
+  for (long i = 0; i < m.rows(); ++i)
+    for (long j = 0; j < m.cols(); ++j)
+      if (!std::isfinite(m(i, j)))
+        throw InputError(path + "[" + std::to_string(i) + "][" + std::to_string(j) + "]",
+                         "a finite number", "a non-finite number");
+}
+std::string Shape(const Eigen::MatrixXd& m) {
+  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+}
+}  // namespace
+
+void StateSpace::Validate(const std::string& prefix) const {
+  const std::string p = prefix.empty() ? "" : prefix + ".";
+  if (A.rows() != A.cols())
+    throw InputError(p + "A", "a square matrix", "a " + Shape(A) + " matrix");
+  const long n = A.rows();
+  if (B.rows() != n)
+    throw InputError(p + "B", "a matrix with " + std::to_string(n) + " rows (the states of A)",
+                     "a " + Shape(B) + " matrix");
+  if (C.cols() != n)
+    throw InputError(p + "C", "a matrix with " + std::to_string(n) + " columns (the states of A)",
+                     "a " + Shape(C) + " matrix");
+  if (B.cols() == 0) throw InputError(p + "B", "at least one input column", "none");
+  if (C.rows() == 0) throw InputError(p + "C", "at least one output row", "none");
+  if (D.rows() != C.rows() || D.cols() != B.cols())
+    throw InputError(p + "D",
+                     "a " + std::to_string(C.rows()) + "x" + std::to_string(B.cols()) +
+                         " matrix (outputs x inputs)",
+                     "a " + Shape(D) + " matrix");
+  RequireFinite(A, p + "A");
+  RequireFinite(B, p + "B");
+  RequireFinite(C, p + "C");
+  RequireFinite(D, p + "D");
+}
+
+StateSpace StateSpace::Channel(long out, long in) const {
+  return StateSpace{A, B.col(in), C.row(out), D.block(out, in, 1, 1)};
+}
+
+Eigen::VectorXcd Poles(const StateSpace& sys) {
+  if (sys.states() == 0) return Eigen::VectorXcd();
+  Eigen::EigenSolver<Eigen::MatrixXd> es(sys.A, /*computeEigenvectors=*/false);
+  Eigen::VectorXcd p = es.eigenvalues();
+  std::vector<std::complex<double>> v(p.data(), p.data() + p.size());
+  std::sort(v.begin(), v.end(), [](auto a, auto b) {
+    if (std::abs(a) != std::abs(b)) return std::abs(a) < std::abs(b);
+    return a.imag() < b.imag();
+  });
+  return Eigen::Map<Eigen::VectorXcd>(v.data(), (long)v.size());
+}
+
+std::vector<PoleInfo> DescribePoles(const Eigen::VectorXcd& poles) {
+  std::vector<PoleInfo> out;
+  for (long i = 0; i < poles.size(); ++i) {
+    double wn = std::abs(poles[i]);
+    double zeta = wn > 0 ? -poles[i].real() / wn : 1.0;
+    out.push_back({poles[i], wn, zeta});
+  }
+  return out;
+}
+
+}  // namespace ew::lti

@@ -1,0 +1,41 @@
+// Continuous-time state-space models x' = A x + B u, y = C x + D u.
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace ew::lti {
+
+struct StateSpace {
+  Eigen::MatrixXd A;  // n x n
+  Eigen::MatrixXd B;  // n x m
+  Eigen::MatrixXd C;  // p x n
+  Eigen::MatrixXd D;  // p x m
+
+  long states() const { return A.rows(); }
+  long inputs() const { return B.cols(); }
+  long outputs() const { return C.rows(); }
+
+  /// Throws ew::InputError (path = `prefix.A` etc.) unless the shapes agree and all entries are
+  /// finite. A model with zero states (a static gain) is allowed; zero inputs or outputs is not.
+  void Validate(const std::string& prefix) const;
+
+  /// The SISO channel from input `in` to output `out`.
+  StateSpace Channel(long out, long in) const;
+};
+
+/// Eigenvalues of A (poles of the model), sorted by increasing |λ| then by imaginary part.
+Eigen::VectorXcd Poles(const StateSpace& sys);
+
+/// Natural frequency |λ| and damping ratio −Re(λ)/|λ| of a pole (ζ = 1 for λ = 0 by convention,
+/// because a pole at the origin does not ring).
+struct PoleInfo {
+  std::complex<double> pole;
+  double natural_frequency;
+  double damping;
+};
+std::vector<PoleInfo> DescribePoles(const Eigen::VectorXcd& poles);
+
+}  // namespace ew::lti

@@ -1,0 +1,113 @@
+#include "study/study.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+#include "study/registry.h"
+
+namespace ew {
+
+const char* ToString(StudyStatus s) {
+  switch (s) {
+    case StudyStatus::kOk: return "ok";
+    case StudyStatus::kError: return "error";
+    case StudyStatus::kCancelled: return "cancelled";
+  }
+  return "error";
+}
+
+void StudyResult::Set(const std::string& name, double value) {
+  for (auto& q : quantities)
+    if (q.first == name) { q.second = value; return; }
+  quantities.emplace_back(name, value);
+}
+
+const double* StudyResult::Find(const std::string& name) const {
+  for (const auto& q : quantities)
+    if (q.first == name) return &q.second;
+  return nullptr;
+}
+
+const Figure* StudyResult::FindFigure(const std::string& name) const {
+  for (const auto& f : figures)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const {
+  io::Json j;
+  j["study"] = study_type;
+  j["name"] = study_name;
+  j["status"] = ToString(status);
+  j["message"] = message;
+  io::Json q = io::Json::object();
+  // JSON has no NaN/inf: a non-finite quantity would be a defect, so it is reported as null and
+  // the study's status says why.
+  for (const auto& [k, v] : quantities) q[k] = std::isfinite(v) ? io::Json(v) : io::Json(nullptr);
+  j["quantities"] = q;
+  io::Json t = io::Json::object();
+  for (const auto& [name, table] : tables) {
+    io::Json tj;
+    tj["columns"] = table.columns;
+    tj["rows"] = io::Json::array();
+    for (const auto& row : table.rows) tj["rows"].push_back(row);
+    t[name] = tj;
+  }
+  j["tables"] = t;
+  j["figures"] = figure_files;
+  j["wall_seconds"] = wall_seconds;
+  return j;
+}
+
+const std::vector<StudyType>& StudyTypes() {
+  static const std::vector<StudyType> types = [] {
+    std::vector<StudyType> t;
+    t.push_back(BodeStudyType());
+    return t;
+  }();
+  return types;
+}
+
+const StudyType* FindStudyType(const std::string& type) {
+  for (const auto& t : StudyTypes())
+    if (t.type == type) return &t;
+  return nullptr;
+}
+
+StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& control) {
+  auto t0 = std::chrono::steady_clock::now();
+  StudyResult r;
+  const StudyType* type = FindStudyType(study.type);
+  try {
+    if (!type) throw InputError(study.path + ".type", "a known study type", study.type);
+    r = type->run(project, study, control);
+    if (control.Cancelled()) {
+      r.status = StudyStatus::kCancelled;
+      r.message = "cancelled by the user";
+    }
+  } catch (const std::exception& e) {
+    r = StudyResult();
+    r.status = StudyStatus::kError;
+    r.message = e.what();
+  }
+  r.study_name = study.name;
+  r.study_type = study.type;
+  for (const auto& [k, v] : r.quantities) {
+    if (!std::isfinite(v) && r.status == StudyStatus::kOk) {
+      r.status = StudyStatus::kError;
+      r.message = "quantity " + k + " is not finite";
+    }
+  }
+  if (!study.figures.empty()) {
+    std::vector<Figure> keep;
+    for (auto& f : r.figures)
+      for (const auto& want : study.figures)
+        if (f.name == want) keep.push_back(f);
+    r.figures = std::move(keep);
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace ew

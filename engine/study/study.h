@@ -1,0 +1,73 @@
+// Studies: named computations on a project's model with settings, producing quantities, tables
+// and figures. Each study type registers a settings validator (run at project load, so bad
+// settings fail when the file is opened) and a runner.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/project.h"
+#include "study/figure.h"
+
+namespace ew {
+
+using io::StudySpec;
+
+enum class StudyStatus { kOk, kError, kCancelled };
+const char* ToString(StudyStatus s);
+
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<io::Json>> rows;  // cells: numbers or strings
+};
+
+struct StudyResult {
+  std::string study_name;
+  std::string study_type;
+  StudyStatus status = StudyStatus::kOk;
+  std::string message;
+  std::vector<std::pair<std::string, double>> quantities;  // in insertion order
+  std::vector<std::pair<std::string, Table>> tables;
+  std::vector<Figure> figures;
+  std::vector<std::string> log;  // solver messages and notes, shown in the UI's log panel
+  double wall_seconds = 0.0;
+
+  void Set(const std::string& name, double value);
+  const double* Find(const std::string& name) const;
+  const Figure* FindFigure(const std::string& name) const;
+  /// The documented results.json object; `figure_files` are the PNGs written beside it.
+  io::Json ToJson(const std::vector<std::string>& figure_files) const;
+};
+
+/// Progress reporting and cooperative cancellation for long studies.
+struct RunControl {
+  std::function<void(double fraction, const std::string& what)> progress;  // may be empty
+  const std::atomic<bool>* cancel = nullptr;
+  bool Cancelled() const { return cancel && cancel->load(); }
+  void Report(double fraction, const std::string& what) const {
+    if (progress) progress(fraction, what);
+  }
+};
+
+struct StudyType {
+  std::string type;
+  std::string description;
+  std::vector<std::string> figures;  // figure names it can produce
+  std::vector<std::string> settings_keys;
+  /// Throws InputError for invalid settings (paths start at `settings`).
+  std::function<void(const io::Project&, const io::JsonReader& settings)> validate;
+  std::function<StudyResult(const io::Project&, const StudySpec&, const RunControl&)> run;
+};
+
+const std::vector<StudyType>& StudyTypes();
+const StudyType* FindStudyType(const std::string& type);
+
+/// Runs one study. Never throws: input problems and failures come back as status kError with the
+/// message; a cancel request as kCancelled.
+StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& control);
+
+}  // namespace ew

@@ -1,0 +1,118 @@
+// Frequency response and the "bode" study on models with known closed-form responses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "io/project.h"
+#include "lti/frequency_response.h"
+#include "study/study.h"
+
+namespace ew {
+namespace {
+
+// Lightly damped oscillator G(s) = ωn² / (s² + 2ζωn s + ωn²): peak 1/(2ζ√(1−ζ²)) at ωn√(1−2ζ²).
+lti::StateSpace Oscillator(double wn, double zeta) {
+  lti::StateSpace s;
+  s.A = (Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * zeta * wn).finished();
+  s.B = (Eigen::MatrixXd(2, 1) << 0, wn * wn).finished();
+  s.C = (Eigen::MatrixXd(1, 2) << 1, 0).finished();
+  s.D = Eigen::MatrixXd::Zero(1, 1);
+  return s;
+}
+
+TEST(FrequencyResponse, MatchesClosedFormOnRandomFrequencies) {
+  const double wn = 42.7, zeta = 0.005;
+  lti::StateSpace s = Oscillator(wn, zeta);
+  lti::FrequencyResponseEvaluator eval(s);
+  for (double w : {0.0, 1.0, 30.0, 42.6, 42.7, 55.0, 1e4}) {
+    std::complex<double> jw(0, w);
+    std::complex<double> exact = wn * wn / (jw * jw + 2 * zeta * wn * jw + wn * wn);
+    std::complex<double> got = eval.Evaluate(w)(0, 0);
+    EXPECT_NEAR(std::abs(got - exact), 0.0, 1e-12 * std::max(1.0, std::abs(exact))) << "w=" << w;
+  }
+}
+
+TEST(FrequencyResponse, HessenbergSolveMatchesDenseSolveOnMimoModel) {
+  std::srand(7);
+  lti::StateSpace s;
+  s.A = Eigen::MatrixXd::Random(9, 9) - 3.0 * Eigen::MatrixXd::Identity(9, 9);
+  s.B = Eigen::MatrixXd::Random(9, 2);
+  s.C = Eigen::MatrixXd::Random(3, 9);
+  s.D = Eigen::MatrixXd::Random(3, 2);
+  lti::FrequencyResponseEvaluator eval(s);
+  for (double w : {0.1, 2.0, 17.0}) {
+    Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(9, 9) -
+                         s.A.cast<std::complex<double>>();
+    Eigen::MatrixXcd dense = s.C.cast<std::complex<double>>() *
+                                 M.partialPivLu().solve(s.B.cast<std::complex<double>>()) +
+                             s.D.cast<std::complex<double>>();
+    EXPECT_LT((eval.Evaluate(w) - dense).norm(), 1e-11 * dense.norm());
+  }
+}
+
+TEST(FrequencyResponse, PeakOfLightlyDampedOscillatorIsResolved) {
+  const double wn = 42.7, zeta = 0.005;
+  lti::StateSpace s = Oscillator(wn, zeta);
+  auto grid = lti::AdaptiveFrequencyGrid(s, 1.0, 1000.0, 200);
+  auto [peak, w_peak] = lti::PeakGain(s, 0, 0, grid);
+  const double exact_peak = 1.0 / (2 * zeta * std::sqrt(1 - zeta * zeta));
+  const double exact_w = wn * std::sqrt(1 - 2 * zeta * zeta);
+  EXPECT_NEAR(peak / exact_peak, 1.0, 1e-9);
+  EXPECT_NEAR(w_peak / exact_w, 1.0, 1e-6);
+}
+
+TEST(FrequencyResponse, PhaseIsUnwrappedThroughTwoResonances) {
+  // Two oscillators in series: phase goes 0 -> -360 deg without jumps.
+  lti::StateSpace a = Oscillator(10.0, 0.01), b = Oscillator(100.0, 0.01);
+  lti::StateSpace s;
+  s.A = Eigen::MatrixXd::Zero(4, 4);
+  s.A.topLeftCorner(2, 2) = a.A;
+  s.A.bottomRightCorner(2, 2) = b.A;
+  s.A.bottomLeftCorner(2, 2) = b.B * a.C;
+  s.B = Eigen::MatrixXd::Zero(4, 1);
+  s.B.topRows(2) = a.B;
+  s.C = Eigen::MatrixXd::Zero(1, 4);
+  s.C.rightCols(2) = b.C;
+  s.D = Eigen::MatrixXd::Zero(1, 1);
+  auto d = lti::Bode(s, 0, 0, lti::AdaptiveFrequencyGrid(s, 0.1, 1e4, 300));
+  EXPECT_NEAR(d.phase_deg.front(), 0.0, 0.5);
+  EXPECT_NEAR(d.phase_deg.back(), -360.0, 0.5);
+  for (size_t i = 1; i < d.phase_deg.size(); ++i)
+    EXPECT_LT(std::fabs(d.phase_deg[i] - d.phase_deg[i - 1]), 90.0) << "i=" << i;
+}
+
+TEST(FrequencyResponse, PoleOnImaginaryAxisGivesInfiniteGain) {
+  lti::StateSpace s = Oscillator(5.0, 0.0);
+  EXPECT_TRUE(std::isinf(std::abs(lti::FrequencyResponseEvaluator(s).Evaluate(5.0)(0, 0))));
+}
+
+TEST(BodeStudy, ExampleProjectReportsThePeak) {
+  io::Project p = io::LoadProjectFile(EW_SOURCE_DIR "/assets/examples/statespace_bode.json");
+  const StudySpec* spec = p.FindStudy("bode");
+  ASSERT_NE(spec, nullptr);
+  StudyResult r = RunStudy(p, *spec, {});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
+  const double* peak_db = r.Find("peak_gain_db");
+  const double* w_peak = r.Find("peak_frequency_rad_s");
+  ASSERT_TRUE(peak_db && w_peak);
+  // Independent check: dense complex solves on a fine grid around the first mode (ωn = 42.7,
+  // ζ = 0.02); the adaptive grid plus golden-section refinement must find the same peak.
+  const lti::StateSpace& s = p.model.state_space;
+  double best = 0, w_best = 0;
+  for (int i = 0; i <= 20000; ++i) {
+    double w = 40.0 + 5.0 * i / 20000.0;
+    Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(4, 4) -
+                         s.A.cast<std::complex<double>>();
+    double g = std::abs((s.C.cast<std::complex<double>>() *
+                         M.partialPivLu().solve(s.B.cast<std::complex<double>>()))(0, 0));
+    if (g > best) { best = g; w_best = w; }
+  }
+  EXPECT_NEAR(*peak_db, 20 * std::log10(best), 1e-6);
+  EXPECT_NEAR(*w_peak, w_best, 5e-4);  // fine-grid spacing 2.5e-4 rad/s
+  ASSERT_NE(r.FindFigure("bode"), nullptr);
+  EXPECT_EQ(r.FindFigure("bode")->panels.size(), 2u);
+}
+
+}  // namespace
+}  // namespace ew
