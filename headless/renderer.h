@@ -1,0 +1,29 @@
+// Offscreen rendering through OSMesa: the same ImGui code and plot layer as the interactive
+// runners, a fixed number of frames, then the pixels.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plot/plot.h"
+#include "study/figure.h"
+
+namespace ew::headless {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;  // rows top to bottom
+  std::vector<plot::PlotInfo> plots;  // where each panel's data area landed
+};
+
+/// Renders one figure to an image of w x h pixels. Throws std::runtime_error if no OSMesa
+/// context can be created.
+Image RenderFigure(const Figure& figure, int width, int height, const std::string& assets_dir);
+
+/// Renders the whole workbench with `project_file` open (for the README screenshot).
+Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir);
+
+/// Writes an image as PNG; throws ew::InputError naming the file when it cannot.
+void WritePng(const Image& image, const std::string& file);
+
+}  // namespace ew::headless

@@ -1,0 +1,625 @@
+#include "app.h"
+
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "core/input_error.h"
+#include "core/versions.h"
+#include "platform.h"
+
+namespace ew::ui {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------------------
+// StudyJob
+
+StudyJob::StudyJob(io::Project project, StudySpec spec)
+    : project_(std::move(project)), spec_(std::move(spec)) {
+#ifdef __EMSCRIPTEN__
+  Run();  // no threads in this build; studies here are short
+#else
+  thread_ = std::thread([this] { Run(); });
+#endif
+}
+
+StudyJob::~StudyJob() {
+  cancel_.store(true);
+  if (thread_.joinable()) thread_.join();
+}
+
+void StudyJob::Run() {
+  RunControl control;
+  control.cancel = &cancel_;
+  control.progress = [this](double f, const std::string&) { progress_.store(f); };
+  result_ = RunStudy(project_, spec_, control);
+  done_.store(true);
+}
+
+StudyResult StudyJob::TakeResult() {
+  if (thread_.joinable()) thread_.join();
+  return std::move(result_);
+}
+
+// ---------------------------------------------------------------------------------------------
+// App
+
+App::App(Options options) : options_(std::move(options)) {
+  std::error_code ec;
+  dialog_dir_ = fs::current_path(ec).string();
+}
+
+App::~App() = default;
+
+void App::Setup() {
+  ImGui::StyleColorsLight();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 3.0f;
+  style.FrameRounding = 2.0f;
+  style.WindowBorderSize = 1.0f;
+  BuildFonts();
+  Log(LogLevel::kInfo, std::string("eigenwork ") + Version() + " ready");
+}
+
+void App::BuildFonts() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  const float px = 15.0f * options_.ui_scale;
+  std::string path = options_.assets_dir + "/fonts/DejaVuSans.ttf";
+  ImFontConfig cfg;
+  cfg.OversampleH = 2;
+  cfg.OversampleV = 1;
+  ImFont* font = nullptr;
+  if (fs::exists(path)) font = io.Fonts->AddFontFromFileTTF(path.c_str(), px, &cfg);
+  if (!font) {
+    ImFontConfig def;
+    def.SizePixels = px;
+    io.Fonts->AddFontDefault(&def);
+    Log(LogLevel::kWarning, "font " + path + " not found; using ImGui's built-in font");
+  }
+  io.Fonts->Build();
+  ImGuiStyle fresh;
+  ImGui::StyleColorsLight(&fresh);
+  fresh.WindowRounding = 3.0f;
+  fresh.FrameRounding = 2.0f;
+  fresh.ScaleAllSizes(options_.ui_scale);
+  ImGui::GetStyle() = fresh;
+  fonts_dirty_ = false;
+}
+
+bool App::SetUiScale(float scale) {
+  if (std::fabs(scale - options_.ui_scale) < 1e-3f) return false;
+  options_.ui_scale = scale;
+  BuildFonts();
+  return true;
+}
+
+void App::Teardown() { jobs_.clear(); }
+
+void App::Log(LogLevel level, const std::string& text) {
+  std::time_t t = std::time(nullptr);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%H:%M:%S", std::localtime(&t));
+  log_.push_back({level, buf, text});
+  while (log_.size() > 2000) log_.pop_front();
+}
+
+std::vector<std::string> App::ExampleFiles() const {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(options_.assets_dir + "/examples", ec))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool App::OpenProjectText(const std::string& text, const std::string& name, const std::string& path) {
+  try {
+    io::Project p = io::ParseProject(text, name);
+    project_ = std::move(p);
+    project_name_ = name;
+    project_path_ = path;
+    project_is_example_ = !path.empty() && path.rfind(options_.assets_dir + "/examples", 0) == 0;
+    editor_text_ = io::SerializeProject(*project_);
+    editor_error_.clear();
+    results_.clear();
+    figure_states_.clear();
+    jobs_.clear();
+    selected_study_ = project_->studies.empty() ? "" : project_->studies.front().name;
+    bode_input_ = bode_output_ = 0;
+    bode_dirty_ = true;
+    Log(LogLevel::kInfo, "opened " + name + " (" + project_->name + ")");
+    ProjectChanged();
+    return true;
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, std::string("could not open ") + name + ": " + e.what() +
+                              (project_ ? " (the open project is kept)" : ""));
+    return false;
+  }
+}
+
+bool App::OpenProjectFile(const std::string& path) {
+  std::string text;
+  try {
+    text = io::ReadTextFile(path);
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, e.what());
+    return false;
+  }
+  return OpenProjectText(text, fs::path(path).filename().string(), path);
+}
+
+std::string App::ProjectText() const { return project_ ? io::SerializeProject(*project_) : ""; }
+
+void App::ProjectChanged() {
+  if (project_ && !fixed_layout_) platform::Autosave(io::SerializeProject(*project_));
+}
+
+const StudyResult* App::RunStudyNow(const std::string& name) {
+  if (!project_) return nullptr;
+  const StudySpec* spec = project_->FindStudy(name);
+  if (!spec) {
+    Log(LogLevel::kError, "no study named " + name);
+    return nullptr;
+  }
+  results_[name] = RunStudy(*project_, *spec, {});
+  figure_states_.clear();
+  return &results_[name];
+}
+
+const StudyResult* App::ResultOf(const std::string& name) const {
+  auto it = results_.find(name);
+  return it == results_.end() ? nullptr : &it->second;
+}
+
+void App::StartStudy(const std::string& name) {
+  if (!project_) return;
+  const StudySpec* spec = project_->FindStudy(name);
+  if (!spec) return;
+  for (const auto& j : jobs_)
+    if (j->study_name() == name) return;  // already running
+  Log(LogLevel::kInfo, "running study " + name + " (" + spec->type + ")");
+  jobs_.push_back(std::make_unique<StudyJob>(*project_, *spec));
+}
+
+void App::PollJobs() {
+  for (size_t i = 0; i < jobs_.size();) {
+    if (!jobs_[i]->Done()) { ++i; continue; }
+    StudyResult r = jobs_[i]->TakeResult();
+    std::string name = jobs_[i]->study_name();
+    jobs_.erase(jobs_.begin() + i);
+    for (const auto& line : r.log) Log(LogLevel::kInfo, name + ": " + line);
+    if (r.status == StudyStatus::kOk) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (%.3f s)", r.wall_seconds);
+      Log(LogLevel::kInfo, "study " + name + " finished" + buf);
+    } else {
+      Log(r.status == StudyStatus::kCancelled ? LogLevel::kWarning : LogLevel::kError,
+          "study " + name + " " + ToString(r.status) + ": " + r.message);
+    }
+    results_[name] = std::move(r);
+    for (auto it = figure_states_.begin(); it != figure_states_.end();)
+      it = it->first.rfind(name + "/", 0) == 0 ? figure_states_.erase(it) : std::next(it);
+  }
+}
+
+void App::SaveProject(bool save_as) {
+  if (!project_) return;
+  std::string text = io::SerializeProject(*project_);
+  if (platform::IsBrowser()) {
+    std::string name = project_name_.empty() ? "project.json" : project_name_;
+    platform::SaveBytes(name, "application/json", text);
+    Log(LogLevel::kInfo, "downloaded " + name);
+    return;
+  }
+  if (save_as || project_path_.empty() || project_is_example_) {
+    dialog_ = DialogMode::kSaveAs;
+    dialog_file_ = project_name_.empty() ? "project.json" : project_name_;
+    return;
+  }
+  try {
+    io::WriteFileAtomic(project_path_, text);
+    Log(LogLevel::kInfo, "saved " + project_path_);
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, e.what());
+  }
+}
+
+void App::ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max) {
+  std::string name = study + "_" + figure + ".png";
+  if (platform::IsBrowser()) {
+    capture_ = CaptureRequest{min, max, name};
+    return;
+  }
+  dialog_ = DialogMode::kExport;
+  dialog_file_ = name;
+  export_min_ = min;
+  export_max_ = max;
+}
+
+void App::AfterRender(int fb_w, int fb_h) {
+  if (!capture_) return;
+  if (capture_->frames_to_wait > 0) { --capture_->frames_to_wait; return; }
+  CaptureRequest req = *capture_;
+  capture_.reset();
+  int x0 = std::clamp((int)req.min.x, 0, fb_w), y0 = std::clamp((int)req.min.y, 0, fb_h);
+  int x1 = std::clamp((int)req.max.x, 0, fb_w), y1 = std::clamp((int)req.max.y, 0, fb_h);
+  if (x1 - x0 < 2 || y1 - y0 < 2) {
+    Log(LogLevel::kError, "export: the figure is not visible on screen");
+    return;
+  }
+  std::vector<uint8_t> px = platform::ReadPixels(x0, y0, x1 - x0, y1 - y0, fb_h);
+  try {
+    platform::SaveBytes(req.file, "image/png", platform::EncodePng(px, x1 - x0, y1 - y0));
+    Log(LogLevel::kInfo, "exported figure " + req.file);
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, e.what());
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Frame
+
+void App::Frame() {
+  plot::NewFrame();
+  PollJobs();
+  MenuBar();
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float menu_h = ImGui::GetFrameHeight();
+  const float W = vp->WorkSize.x, H = vp->WorkSize.y;
+  const ImVec2 o(vp->WorkPos.x, vp->WorkPos.y);
+  const ImGuiCond cond = fixed_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  (void)menu_h;
+  const float left_w = std::max(260.0f, W * 0.30f);
+  const float log_h = std::max(120.0f, H * 0.22f);
+  if (show_project_) {
+    ImGui::SetNextWindowPos(o, cond);
+    ImGui::SetNextWindowSize(ImVec2(left_w, H - log_h), cond);
+    ProjectPanel();
+  }
+  if (show_log_) {
+    ImGui::SetNextWindowPos(ImVec2(o.x, o.y + H - log_h), cond);
+    ImGui::SetNextWindowSize(ImVec2(W, log_h), cond);
+    LogPanel();
+  }
+  if (show_bode_) {
+    ImGui::SetNextWindowPos(ImVec2(o.x + left_w, o.y), cond);
+    ImGui::SetNextWindowSize(ImVec2(W - left_w, H - log_h), cond);
+    BodeView();
+  }
+  if (show_results_ && !fixed_layout_) {
+    ImGui::SetNextWindowPos(ImVec2(o.x + left_w + 30, o.y + 30), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.8f, (H - log_h) * 0.8f), ImGuiCond_FirstUseEver);
+    ResultsView();
+  }
+  if (show_about_) AboutWindow();
+  if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
+  FileDialog();
+}
+
+void App::MenuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::BeginMenu("Open example")) {
+      for (const auto& f : ExampleFiles())
+        if (ImGui::MenuItem(fs::path(f).filename().string().c_str())) OpenProjectFile(f);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem(platform::IsBrowser() ? "Open (upload)..." : "Open...")) {
+      if (platform::IsBrowser()) platform::RequestUpload();
+      else dialog_ = DialogMode::kOpen;
+    }
+    if (ImGui::MenuItem(platform::IsBrowser() ? "Save (download)" : "Save", nullptr, false, HasProject()))
+      SaveProject(false);
+    if (ImGui::MenuItem("Save as...", nullptr, false, HasProject())) SaveProject(true);
+    if (ImGui::MenuItem("Export figure", nullptr, false, !results_.empty()))
+      show_results_ = true, Log(LogLevel::kInfo, "use the Export PNG button above a figure in the Bode or Results view");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    ImGui::MenuItem("Project", nullptr, &show_project_);
+    ImGui::MenuItem("Bode plot", nullptr, &show_bode_);
+    ImGui::MenuItem("Study results", nullptr, &show_results_);
+    ImGui::MenuItem("Log", nullptr, &show_log_);
+    ImGui::Separator();
+    ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("About eigenwork")) show_about_ = true;
+    ImGui::EndMenu();
+  }
+  if (project_) {
+    std::string t = project_->name + "  [" + project_name_ + "]";
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(t.c_str()).x - 20);
+    ImGui::TextDisabled("%s", t.c_str());
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void App::ProjectPanel() {
+  if (!ImGui::Begin("Project", &show_project_)) { ImGui::End(); return; }
+  if (!project_) {
+    ImGui::TextWrapped("No project open. File > Open example, or open a project file.");
+    ImGui::End();
+    return;
+  }
+  ImGui::TextWrapped("%s", project_->name.c_str());
+  if (!project_->description.empty()) ImGui::TextDisabled("%s", project_->description.c_str());
+  const auto& ss = project_->model.state_space;
+  ImGui::Separator();
+  ImGui::Text("Model: %s, %ld states, %ld inputs, %ld outputs", project_->model.type.c_str(), ss.states(),
+              ss.inputs(), ss.outputs());
+  ImGui::Separator();
+  ImGui::TextUnformatted("Studies");
+  if (ImGui::BeginTable("studies", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+    ImGui::TableSetupColumn("name");
+    ImGui::TableSetupColumn("type");
+    ImGui::TableSetupColumn("status");
+    ImGui::TableSetupColumn("");
+    ImGui::TableHeadersRow();
+    for (const auto& s : project_->studies) {
+      ImGui::PushID(s.name.c_str());
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      if (ImGui::Selectable(s.name.c_str(), selected_study_ == s.name)) selected_study_ = s.name;
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(s.type.c_str());
+      ImGui::TableNextColumn();
+      StudyJob* running = nullptr;
+      for (auto& j : jobs_)
+        if (j->study_name() == s.name) running = j.get();
+      const StudyResult* r = ResultOf(s.name);
+      if (running) ImGui::ProgressBar((float)running->Progress(), ImVec2(-1, 0));
+      else if (r) ImGui::TextColored(r->status == StudyStatus::kOk ? ImVec4(0.1f, 0.5f, 0.1f, 1) : ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", ToString(r->status));
+      else ImGui::TextDisabled("-");
+      ImGui::TableNextColumn();
+      if (running) {
+        if (ImGui::SmallButton("Cancel")) running->Cancel();
+      } else if (ImGui::SmallButton("Run")) {
+        StartStudy(s.name);
+        selected_study_ = s.name;
+        show_results_ = true;
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Project file (JSON)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextDisabled("Edit and press Apply; invalid input is reported and the project is kept.");
+    float h = std::max(120.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 2.5f);
+    ImGui::InputTextMultiline("##editor", &editor_text_, ImVec2(-1, h), ImGuiInputTextFlags_AllowTabInput);
+    if (ImGui::Button("Apply")) {
+      try {
+        io::Project p = io::ParseProject(editor_text_, project_name_);
+        project_ = std::move(p);
+        editor_error_.clear();
+        results_.clear();
+        figure_states_.clear();
+        bode_dirty_ = true;
+        Log(LogLevel::kInfo, "applied edits to " + project_name_);
+        ProjectChanged();
+      } catch (const std::exception& e) {
+        editor_error_ = e.what();
+        Log(LogLevel::kError, std::string("edit not applied: ") + e.what());
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Revert")) { editor_text_ = io::SerializeProject(*project_); editor_error_.clear(); }
+    if (!editor_error_.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", editor_error_.c_str());
+  }
+  ImGui::End();
+}
+
+void App::LogPanel() {
+  if (!ImGui::Begin("Log", &show_log_)) { ImGui::End(); return; }
+  if (ImGui::SmallButton("Clear")) log_.clear();
+  ImGui::Separator();
+  ImGui::BeginChild("##logscroll");
+  for (const auto& e : log_) {
+    ImVec4 c = e.level == LogLevel::kError ? ImVec4(0.8f, 0.1f, 0.1f, 1)
+               : e.level == LogLevel::kWarning ? ImVec4(0.7f, 0.45f, 0.0f, 1) : ImVec4(0.15f, 0.15f, 0.15f, 1);
+    ImGui::TextDisabled("%s", e.time.c_str());
+    ImGui::SameLine();
+    ImGui::PushStyleColor(ImGuiCol_Text, c);
+    ImGui::TextWrapped("%s", e.text.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 5) ImGui::SetScrollHereY(1.0f);
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+// The Bode view always shows the model's frequency response: it runs the project's first "bode"
+// study with the channel chosen here (or default settings when the project has none).
+void App::BodeView() {
+  if (!ImGui::Begin("Bode plot", &show_bode_)) { ImGui::End(); return; }
+  if (!project_) { ImGui::TextDisabled("No project open."); ImGui::End(); return; }
+  const auto& model = project_->model;
+  auto channel_combo = [](const char* label, int* index, long count, const std::vector<std::string>& names,
+                          const char* prefix) {
+    bool changed = false;
+    std::string current = *index < (long)names.size() ? names[*index] : prefix + std::to_string(*index + 1);
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::BeginCombo(label, current.c_str())) {
+      for (int i = 0; i < count; ++i) {
+        std::string n = i < (long)names.size() ? names[i] : prefix + std::to_string(i + 1);
+        if (ImGui::Selectable(n.c_str(), i == *index)) { *index = i; changed = true; }
+      }
+      ImGui::EndCombo();
+    }
+    return changed;
+  };
+  bode_dirty_ |= channel_combo("input", &bode_input_, model.state_space.inputs(), model.input_names, "u");
+  ImGui::SameLine();
+  bode_dirty_ |= channel_combo("output", &bode_output_, model.state_space.outputs(), model.output_names, "y");
+  const std::string key = "__bode_view";
+  if (bode_dirty_) {
+    StudySpec spec;
+    spec.name = key;
+    spec.type = "bode";
+    spec.path = "bode view";
+    spec.settings = io::Json::object();
+    for (const auto& s : project_->studies)
+      if (s.type == "bode") { spec.settings = s.settings; break; }
+    spec.settings["input"] = bode_input_;
+    spec.settings["output"] = bode_output_;
+    results_[key] = RunStudy(*project_, spec, {});
+    figure_states_[key].fit = true;
+    bode_dirty_ = false;
+    const StudyResult& r = results_[key];
+    if (r.status != StudyStatus::kOk) Log(LogLevel::kError, "Bode view: " + r.message);
+  }
+  const StudyResult& r = results_[key];
+  const double* peak = r.Find("peak_gain_db");
+  const double* wp = r.Find("peak_frequency_rad_s");
+  ImGui::SameLine();
+  if (peak && wp) ImGui::Text("   peak %.2f dB at %.4g rad/s", *peak, *wp);
+  if (const Figure* f = r.FindFigure("bode")) {
+    ImGui::SameLine(ImGui::GetWindowWidth() - 110 * options_.ui_scale);
+    bool do_export = ImGui::SmallButton("Export PNG");
+    ImVec2 a = ImGui::GetCursorScreenPos();
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    DrawFigure(*f, avail, !fixed_layout_, &figure_states_[key]);
+    if (do_export) ExportFigure("bode_view", "bode", a, ImVec2(a.x + avail.x, a.y + avail.y));
+  } else if (r.status != StudyStatus::kOk) {
+    ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r.message.c_str());
+  }
+  ImGui::End();
+}
+
+void App::ResultsView() {
+  if (!ImGui::Begin("Study results", &show_results_)) { ImGui::End(); return; }
+  const StudyResult* r = selected_study_.empty() ? nullptr : ResultOf(selected_study_);
+  if (!r) {
+    ImGui::TextDisabled("Select a study in the Project panel and press Run.");
+    ImGui::End();
+    return;
+  }
+  ImGui::Text("%s (%s): %s", r->study_name.c_str(), r->study_type.c_str(), ToString(r->status));
+  if (!r->message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r->message.c_str());
+  if (ImGui::BeginTabBar("##result_tabs")) {
+    if (ImGui::BeginTabItem("Quantities")) {
+      if (ImGui::BeginTable("q", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
+        for (const auto& [k, v] : r->quantities) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(k.c_str());
+          ImGui::TableNextColumn();
+          ImGui::Text("%.10g", v);
+        }
+        ImGui::EndTable();
+      }
+      ImGui::EndTabItem();
+    }
+    for (const auto& [name, table] : r->tables) {
+      if (!ImGui::BeginTabItem(name.c_str())) continue;
+      if (ImGui::BeginTable(name.c_str(), (int)std::max<size_t>(1, table.columns.size()),
+                            ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY)) {
+        for (const auto& c : table.columns) ImGui::TableSetupColumn(c.c_str());
+        ImGui::TableHeadersRow();
+        for (const auto& row : table.rows) {
+          ImGui::TableNextRow();
+          for (const auto& cell : row) {
+            ImGui::TableNextColumn();
+            if (cell.is_number()) ImGui::Text("%.8g", cell.get<double>());
+            else ImGui::TextUnformatted(cell.is_string() ? cell.get<std::string>().c_str() : cell.dump().c_str());
+          }
+        }
+        ImGui::EndTable();
+      }
+      ImGui::EndTabItem();
+    }
+    for (const Figure& f : r->figures) {
+      if (!ImGui::BeginTabItem(("figure: " + f.name).c_str())) continue;
+      bool do_export = ImGui::SmallButton("Export PNG");
+      ImVec2 a = ImGui::GetCursorScreenPos();
+      ImVec2 avail = ImGui::GetContentRegionAvail();
+      DrawFigure(f, avail, true, &figure_states_[r->study_name + "/" + f.name]);
+      if (do_export) ExportFigure(r->study_name, f.name, a, ImVec2(a.x + avail.x, a.y + avail.y));
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+void App::AboutWindow() {
+  ImGui::SetNextWindowSize(ImVec2(520 * options_.ui_scale, 0), ImGuiCond_Appearing);
+  if (!ImGui::Begin("About eigenwork", &show_about_, ImGuiWindowFlags_NoCollapse)) { ImGui::End(); return; }
+  ImGui::TextWrapped("eigenwork: design of vibrating mechanical structures together with their controllers.");
+  ImGui::Separator();
+  if (ImGui::BeginTable("versions", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
+    auto rows = EngineDependencyVersions();
+    for (auto& v : platform::UiDependencyVersions()) rows.push_back(v);
+    for (const auto& [k, v] : rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(k.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextWrapped("%s", v.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+void App::FileDialog() {
+  if (dialog_ == DialogMode::kNone) return;
+  const char* title = dialog_ == DialogMode::kOpen ? "Open project" : dialog_ == DialogMode::kSaveAs ? "Save project as" : "Export figure as PNG";
+  ImGui::OpenPopup(title);
+  ImGui::SetNextWindowSize(ImVec2(560 * options_.ui_scale, 420 * options_.ui_scale), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr)) return;
+  ImGui::InputText("folder", &dialog_dir_);
+  ImGui::BeginChild("##files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2));
+  std::error_code ec;
+  fs::path dir(dialog_dir_);
+  if (ImGui::Selectable("..")) dialog_dir_ = dir.parent_path().string();
+  std::vector<fs::directory_entry> entries;
+  for (const auto& e : fs::directory_iterator(dir, ec)) entries.push_back(e);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.path() < b.path(); });
+  for (const auto& e : entries) {
+    std::string n = e.path().filename().string();
+    if (e.is_directory(ec)) {
+      if (ImGui::Selectable((n + "/").c_str())) dialog_dir_ = e.path().string();
+    } else if (dialog_ == DialogMode::kExport ? e.path().extension() == ".png" : e.path().extension() == ".json") {
+      if (ImGui::Selectable(n.c_str(), n == dialog_file_)) dialog_file_ = n;
+    }
+  }
+  ImGui::EndChild();
+  ImGui::InputText("file", &dialog_file_);
+  bool ok = ImGui::Button(dialog_ == DialogMode::kOpen ? "Open" : "Save");
+  ImGui::SameLine();
+  bool cancel = ImGui::Button("Cancel");
+  if (ok && !dialog_file_.empty()) {
+    std::string path = (dir / dialog_file_).string();
+    if (dialog_ == DialogMode::kOpen) {
+      OpenProjectFile(path);
+    } else if (dialog_ == DialogMode::kSaveAs) {
+      try {
+        io::WriteFileAtomic(path, io::SerializeProject(*project_));
+        project_path_ = path;
+        project_name_ = dialog_file_;
+        project_is_example_ = false;
+        Log(LogLevel::kInfo, "saved " + path);
+      } catch (const std::exception& e) {
+        Log(LogLevel::kError, e.what());
+      }
+    } else {
+      capture_ = CaptureRequest{export_min_, export_max_, path, 2};
+    }
+    cancel = true;
+  }
+  if (cancel) {
+    dialog_ = DialogMode::kNone;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace ew::ui

@@ -1,0 +1,147 @@
+// The eigenwork workbench: one application class with Setup / Frame / Teardown. The runners
+// (desktop: GLFW loop, browser: emscripten_set_main_loop, headless: a fixed number of frames)
+// differ only in how they create the GL context and drive frames.
+#pragma once
+
+#include <imgui.h>
+
+#include <atomic>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "figure_view.h"
+#include "io/project.h"
+#include "study/study.h"
+
+namespace ew::ui {
+
+enum class LogLevel { kInfo, kWarning, kError };
+struct LogEntry {
+  LogLevel level;
+  std::string time;
+  std::string text;
+};
+
+/// A study running off the UI thread (natively a std::thread; in the browser it runs inside the
+/// frame, since the studies of this build are short). Progress and cancel are shared atomics.
+class StudyJob {
+ public:
+  StudyJob(io::Project project, StudySpec spec);
+  ~StudyJob();
+  bool Done() const { return done_.load(); }
+  double Progress() const { return progress_.load(); }
+  void Cancel() { cancel_.store(true); }
+  StudyResult TakeResult();
+  const std::string& study_name() const { return spec_.name; }
+
+ private:
+  void Run();
+  io::Project project_;
+  StudySpec spec_;
+  std::atomic<bool> done_{false}, cancel_{false};
+  std::atomic<double> progress_{0.0};
+  StudyResult result_;
+  std::thread thread_;
+};
+
+/// A request to copy a screen rectangle of the rendered frame into a PNG (File > Export figure).
+struct CaptureRequest {
+  ImVec2 min, max;   // in framebuffer pixels (the UI works in framebuffer pixels)
+  std::string file;  // target path (native) or download name (browser)
+  int frames_to_wait = 0;  // lets a closing dialog leave the screen before the read-back
+};
+
+class App {
+ public:
+  struct Options {
+    std::string assets_dir = "assets";  // holds fonts/ and examples/
+    float ui_scale = 1.0f;              // HiDPI factor: fonts and sizes are scaled by it
+  };
+
+  explicit App(Options options);
+  ~App();
+
+  /// Loads fonts and style. Call after ImGui::CreateContext and before the first frame.
+  void Setup();
+  /// Builds the whole UI for one frame (between ImGui::NewFrame and ImGui::Render).
+  void Frame();
+  void Teardown();
+
+  /// The runner calls this after rendering a frame (GL context current, frame not yet swapped)
+  /// so pending figure exports can read the framebuffer.
+  void AfterRender(int framebuffer_width, int framebuffer_height);
+
+  /// Changes the HiDPI scale; returns true when the font atlas must be rebuilt by the runner
+  /// (destroy + create the renderer's font texture) before the next frame.
+  bool SetUiScale(float scale);
+  void BuildFonts();
+
+  /// Replaces the open project by `text` if it is a valid project; otherwise logs the error and
+  /// keeps the open project. Returns whether it was opened.
+  bool OpenProjectText(const std::string& text, const std::string& name, const std::string& path = "");
+  bool OpenProjectFile(const std::string& path);
+  bool HasProject() const { return project_.has_value(); }
+  const io::Project* project() const { return project_ ? &*project_ : nullptr; }
+  std::string ProjectText() const;
+
+  /// Runs a study of the open project synchronously (headless, tests) and stores its result.
+  const StudyResult* RunStudyNow(const std::string& name);
+  const StudyResult* ResultOf(const std::string& name) const;
+
+  const std::deque<LogEntry>& log() const { return log_; }
+  void Log(LogLevel level, const std::string& text);
+
+  std::vector<std::string> ExampleFiles() const;
+
+  /// Headless screenshot mode: windows at fixed positions, no autosave.
+  void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
+  /// Which window the headless screenshot shows as the main view.
+  void ShowBode(bool show) { show_bode_ = show; }
+
+ private:
+  void MenuBar();
+  void ProjectPanel();
+  void LogPanel();
+  void BodeView();
+  void ResultsView();
+  void AboutWindow();
+  void FileDialog();
+  void StartStudy(const std::string& name);
+  void PollJobs();
+  void SaveProject(bool save_as);
+  void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
+  void ProjectChanged();
+
+  Options options_;
+  bool fonts_dirty_ = true;
+  std::optional<io::Project> project_;
+  std::string project_name_;   // display name (file name)
+  std::string project_path_;   // native path if opened from a writable file
+  bool project_is_example_ = false;
+  std::string editor_text_;
+  std::string editor_error_;
+  std::map<std::string, StudyResult> results_;
+  std::map<std::string, FigureViewState> figure_states_;
+  std::vector<std::unique_ptr<StudyJob>> jobs_;
+  std::deque<LogEntry> log_;
+  std::string selected_study_;
+  std::optional<CaptureRequest> capture_;
+  // windows
+  bool show_project_ = true, show_log_ = true, show_bode_ = true, show_results_ = true;
+  bool show_about_ = false, show_demo_ = false;
+  bool fixed_layout_ = false;
+  // native file dialog
+  enum class DialogMode { kNone, kOpen, kSaveAs, kExport } dialog_ = DialogMode::kNone;
+  std::string dialog_dir_, dialog_file_;
+  std::string export_study_, export_figure_;
+  ImVec2 export_min_, export_max_;
+  int bode_input_ = 0, bode_output_ = 0;
+  bool bode_dirty_ = true;
+};
+
+}  // namespace ew::ui

@@ -1,0 +1,88 @@
+#include "figure_view.h"
+
+#include <string>
+
+namespace ew::ui {
+
+namespace {
+plot::Scale ToScale(AxisScale s) { return s == AxisScale::kLog10 ? plot::Scale::kLog10 : plot::Scale::kLinear; }
+plot::Unit ToUnit(AxisUnit u) {
+  switch (u) {
+    case AxisUnit::kDecibel: return plot::Unit::kDecibel;
+    case AxisUnit::kDegree: return plot::Unit::kDegree;
+    default: return plot::Unit::kPlain;
+  }
+}
+plot::LineStyle ToStyle(LineStyle s) {
+  switch (s) {
+    case LineStyle::kDashed: return plot::LineStyle::kDashed;
+    case LineStyle::kDotted: return plot::LineStyle::kDotted;
+    default: return plot::LineStyle::kSolid;
+  }
+}
+}  // namespace
+
+std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool interactive,
+                                       FigureViewState* state) {
+  std::vector<plot::PlotInfo> infos;
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (size.x <= 0) size.x = avail.x;
+  if (size.y <= 0) size.y = avail.y;
+  ImGui::PushID(fig.name.c_str());
+  float title_h = 0.0f;
+  if (!fig.title.empty()) {
+    ImVec2 ts = ImGui::CalcTextSize(fig.title.c_str());
+    ImGui::SetCursorPosX(ImGui::GetCursorPosX() + (size.x - ts.x) * 0.5f);
+    ImGui::TextUnformatted(fig.title.c_str());
+    title_h = ImGui::GetItemRectSize().y + ImGui::GetStyle().ItemSpacing.y;
+  }
+  const int n = (int)fig.panels.size();
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  const float h = n > 0 ? (size.y - title_h - spacing * (n - 1)) / n : 0.0f;
+  for (int k = 0; k < n; ++k) {
+    const Panel& p = fig.panels[k];
+    std::string id = (p.title.empty() ? std::string() : p.title) + "##panel" + std::to_string(k);
+    int flags = interactive ? plot::kPlotFlags_None : plot::kPlotFlags_NoInteraction;
+    if (!p.legend) flags |= plot::kPlotFlags_NoLegend;
+    if (!plot::BeginPlot(id.c_str(), ImVec2(size.x, h), flags)) continue;
+    plot::SetupAxis(plot::Axis::kX, p.x_label.c_str(), ToScale(p.x_scale), ToUnit(p.x_unit));
+    plot::SetupAxis(plot::Axis::kY, p.y_label.c_str(), ToScale(p.y_scale), ToUnit(p.y_unit));
+    if (p.x_limits) plot::SetupAxisLimits(plot::Axis::kX, p.x_limits->first, p.x_limits->second);
+    if (p.y_limits) plot::SetupAxisLimits(plot::Axis::kY, p.y_limits->first, p.y_limits->second);
+    if (state && fig.link_x) plot::SetupLinkX(state->link_x);
+    if (state && state->fit) plot::SetupFit();
+    for (const ShadedRegion& r : p.regions) {
+      plot::ItemSpec spec;
+      spec.color = r.color;
+      plot::PlotShaded(r.label.c_str(), r.x.data(), r.y_low.data(), r.y_high.data(), (int)r.x.size(), spec);
+    }
+    for (const Series& s : p.series) {
+      plot::ItemSpec spec;
+      spec.color = s.color;
+      spec.line_width = s.width;
+      spec.style = ToStyle(s.style);
+      int count = (int)std::min(s.x.size(), s.y.size());
+      if (s.kind == SeriesKind::kMarkers) {
+        plot::PlotScatter(s.label.c_str(), s.x.data(), s.y.data(), count, spec);
+      } else {
+        if (s.kind == SeriesKind::kLineMarkers) spec.marker = plot::Marker::kCircle;
+        plot::PlotLine(s.label.c_str(), s.x.data(), s.y.data(), count, spec);
+      }
+    }
+    for (size_t i = 0; i < p.marker_lines.size(); ++i) {
+      const MarkerLine& m = p.marker_lines[i];
+      plot::ItemSpec spec;
+      spec.color = m.color;
+      spec.style = plot::LineStyle::kDashed;
+      std::string label = (k == 0 ? m.label : std::string()) + "##vline" + std::to_string(i);
+      plot::PlotVLines(label.c_str(), &m.x, 1, spec);
+    }
+    plot::EndPlot();
+    infos.push_back(plot::FramePlots().back());
+  }
+  if (state) state->fit = false;
+  ImGui::PopID();
+  return infos;
+}
+
+}  // namespace ew::ui

@@ -1,0 +1,625 @@
+#include "plot/plot.h"
+
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <unordered_map>
+
+namespace ew::plot {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Matplotlib's "tab10" cycle: readable on white, distinguishable in print.
+constexpr ImU32 kPalette[] = {
+    IM_COL32(31, 119, 180, 255), IM_COL32(255, 127, 14, 255), IM_COL32(44, 160, 44, 255),
+    IM_COL32(214, 39, 40, 255),  IM_COL32(148, 103, 189, 255), IM_COL32(140, 86, 75, 255),
+    IM_COL32(227, 119, 194, 255), IM_COL32(127, 127, 127, 255), IM_COL32(188, 189, 34, 255),
+    IM_COL32(23, 190, 207, 255)};
+constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
+
+enum class ItemKind { kLine, kScatter, kShaded, kVLines };
+
+struct Item {
+  ItemKind kind;
+  std::string label;    // unique key (may carry a "##suffix")
+  std::string display;  // what the legend and tooltip show: the label up to "##"
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* y2 = nullptr;
+  int n = 0;
+  ItemSpec spec;
+  ImU32 color = 0;
+};
+
+struct AxisState {
+  std::string label;
+  Scale scale = Scale::kLinear;
+  Unit unit = Unit::kPlain;
+  double min = kNaN, max = kNaN;
+};
+
+// Persistent per-plot state (keyed by ImGui ID): ranges survive frames so zoom/pan stick.
+struct PlotState {
+  double x_min = kNaN, x_max = kNaN, y_min = kNaN, y_max = kNaN;
+  bool fitted = false;
+  std::unordered_map<std::string, bool> hidden;
+  bool box_zooming = false;
+  ImVec2 box_start;
+};
+
+struct Current {
+  bool active = false;
+  ImGuiID id = 0;
+  std::string title;
+  int flags = 0;
+  ImRect frame;
+  AxisState axis[2];
+  bool x_limits_set = false, y_limits_set = false, x_limits_always = false, y_limits_always = false;
+  double set_x[2] = {kNaN, kNaN}, set_y[2] = {kNaN, kNaN};
+  double* link_x = nullptr;
+  bool fit = false;
+  bool legend = true;
+  std::vector<Item> items;
+  int next_color = 0;
+};
+
+Current g;
+std::unordered_map<ImGuiID, PlotState> g_states;
+std::vector<PlotInfo> g_frame_plots;
+
+double Fwd(double v, Scale s) { return s == Scale::kLog10 ? std::log10(v) : v; }
+double Inv(double t, Scale s) { return s == Scale::kLog10 ? std::pow(10.0, t) : t; }
+bool Usable(double v, Scale s) { return std::isfinite(v) && (s == Scale::kLinear || v > 0); }
+
+double NiceStep(double raw) {
+  double p = std::pow(10.0, std::floor(std::log10(raw)));
+  double f = raw / p;
+  double nice = f <= 1.0 ? 1.0 : f <= 2.0 ? 2.0 : f <= 2.5 ? 2.5 : f <= 5.0 ? 5.0 : 10.0;
+  return nice * p;
+}
+
+std::string FormatNumber(double v, double step) {
+  char buf[64];
+  if (std::fabs(v) < 1e-12 * std::max(1.0, std::fabs(step))) v = 0.0;
+  double a = std::fabs(v);
+  if (a != 0 && (a >= 1e6 || a < 1e-4)) {
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  } else {
+    int decimals = std::max(0, (int)std::ceil(-std::log10(step) - 1e-9));
+    decimals = std::min(decimals, 8);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
+}
+
+std::string FormatLog(double v) {
+  char buf[32];
+  double e = std::round(std::log10(v));
+  if (e >= -3 && e <= 5) std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, e));
+  else std::snprintf(buf, sizeof buf, "1e%d", (int)e);
+  return buf;
+}
+
+void LinearTicks(double min, double max, Unit unit, float pixels, std::vector<Tick>& out,
+                 Scale placement) {
+  const double range = max - min;
+  if (!(range > 0)) return;
+  const double target = std::max(2.0, std::floor(pixels / 55.0));
+  double step = NiceStep(range / target);
+  if (unit == Unit::kDegree && range >= 20) {
+    static const double kDeg[] = {15, 30, 45, 90, 180, 360, 720, 1440};
+    step = kDeg[7];
+    for (double d : kDeg)
+      if (range / d <= target) { step = d; break; }
+  } else if (unit == Unit::kDecibel && range >= 20) {
+    static const double kDb[] = {10, 20, 40, 50, 100, 200, 500, 1000};
+    step = kDb[7];
+    for (double d : kDb)
+      if (range / d <= target) { step = d; break; }
+  }
+  double first = std::ceil(min / step - 1e-9) * step;
+  for (int i = 0; i < 200; ++i) {
+    double v = first + i * step;
+    if (v > max + 1e-9 * step) break;
+    if (placement == Scale::kLog10 && v <= 0) continue;
+    out.push_back({v, true, FormatNumber(v, step)});
+  }
+  // Minor ticks halfway (or at fifths for decimal steps) between majors.
+  double minor = unit == Unit::kDegree ? step / 3.0 : step / 5.0;
+  if (pixels / (range / minor) > 6.0) {
+    double m0 = std::ceil(min / minor - 1e-9) * minor;
+    for (int i = 0; i < 1000; ++i) {
+      double v = m0 + i * minor;
+      if (v > max) break;
+      double r = std::fmod(std::fabs(v), step);
+      if (r < 1e-9 * step || step - r < 1e-9 * step) continue;
+      if (placement == Scale::kLog10 && v <= 0) continue;
+      out.push_back({v, false, ""});
+    }
+  }
+}
+
+void AddDashedPolyline(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col, float w,
+                       LineStyle style) {
+  if (pts.size() < 2) return;
+  if (style == LineStyle::kSolid) {
+    dl->AddPolyline(pts.data(), (int)pts.size(), col, ImDrawFlags_None, w);
+    return;
+  }
+  const float on = style == LineStyle::kDashed ? 7.0f * std::max(1.0f, w * 0.6f) : 1.5f * w;
+  const float off = style == LineStyle::kDashed ? 4.0f * std::max(1.0f, w * 0.6f) : 2.5f * w;
+  float phase = 0.0f;  // distance travelled within the current on+off period
+  for (size_t i = 1; i < pts.size(); ++i) {
+    ImVec2 a = pts[i - 1], b = pts[i];
+    float len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+    float t = 0.0f;
+    while (t < len) {
+      float period_pos = std::fmod(phase, on + off);
+      bool drawing = period_pos < on;
+      float remain = drawing ? on - period_pos : on + off - period_pos;
+      float step = std::min(remain, len - t);
+      if (drawing) {
+        ImVec2 p0(a.x + (b.x - a.x) * t / len, a.y + (b.y - a.y) * t / len);
+        ImVec2 p1(a.x + (b.x - a.x) * (t + step) / len, a.y + (b.y - a.y) * (t + step) / len);
+        dl->AddLine(p0, p1, col, w);
+      }
+      t += step;
+      phase += step;
+    }
+  }
+}
+
+void DrawMarker(ImDrawList* dl, ImVec2 p, Marker m, float s, ImU32 col) {
+  switch (m) {
+    case Marker::kNone: break;
+    case Marker::kCircle: dl->AddCircleFilled(p, s, col, 12); break;
+    case Marker::kSquare: dl->AddRectFilled(ImVec2(p.x - s, p.y - s), ImVec2(p.x + s, p.y + s), col); break;
+    case Marker::kDiamond:
+      dl->AddQuadFilled(ImVec2(p.x, p.y - s * 1.3f), ImVec2(p.x + s * 1.3f, p.y),
+                        ImVec2(p.x, p.y + s * 1.3f), ImVec2(p.x - s * 1.3f, p.y), col);
+      break;
+    case Marker::kCross:
+      dl->AddLine(ImVec2(p.x - s, p.y - s), ImVec2(p.x + s, p.y + s), col, 1.5f);
+      dl->AddLine(ImVec2(p.x - s, p.y + s), ImVec2(p.x + s, p.y - s), col, 1.5f);
+      break;
+  }
+}
+
+// Text rotated by 90° counter-clockwise (for the y-axis label). ImGui drops glyphs outside the
+// clip rect before we could rotate them, so the text is laid out at `layout_pos` (inside the clip
+// rect) and its vertices are then rotated and moved so that its centre lands on `center`.
+void AddTextVertical(ImDrawList* dl, ImVec2 layout_pos, ImVec2 center, ImU32 col, const char* text) {
+  ImVec2 size = ImGui::CalcTextSize(text);
+  ImVec2 c0(layout_pos.x + size.x * 0.5f, layout_pos.y + size.y * 0.5f);
+  int v0 = dl->VtxBuffer.Size;
+  dl->AddText(layout_pos, col, text);
+  for (int i = v0; i < dl->VtxBuffer.Size; ++i) {
+    ImVec2& p = dl->VtxBuffer[i].pos;
+    float dx = p.x - c0.x, dy = p.y - c0.y;
+    p = ImVec2(center.x + dy, center.y - dx);
+  }
+}
+
+struct Extents {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void Add(double v, Scale s) {
+    if (!Usable(v, s)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool Valid() const { return lo <= hi; }
+};
+
+void FitRange(Extents e, Scale s, bool pad, double& out_min, double& out_max) {
+  if (!e.Valid()) { out_min = s == Scale::kLog10 ? 1 : 0; out_max = s == Scale::kLog10 ? 10 : 1; return; }
+  double a = Fwd(e.lo, s), b = Fwd(e.hi, s);
+  if (b - a < 1e-12 * std::max(1.0, std::fabs(a))) {
+    double d = s == Scale::kLog10 ? 0.5 : std::max(1e-3, std::fabs(a) * 0.1);
+    a -= d; b += d;
+  } else if (pad) {
+    double d = 0.05 * (b - a);
+    a -= d; b += d;
+  }
+  out_min = Inv(a, s);
+  out_max = Inv(b, s);
+}
+
+}  // namespace
+
+ImVec2 PlotInfo::DataToPixel(double x, double y) const {
+  double tx = (Fwd(x, x_scale) - Fwd(x_min, x_scale)) / (Fwd(x_max, x_scale) - Fwd(x_min, x_scale));
+  double ty = (Fwd(y, y_scale) - Fwd(y_min, y_scale)) / (Fwd(y_max, y_scale) - Fwd(y_min, y_scale));
+  auto clampf = [](double v) { return (float)std::clamp(v, -1e6, 1e6); };
+  return ImVec2(clampf(area_min.x + tx * (area_max.x - area_min.x)),
+                clampf(area_max.y - ty * (area_max.y - area_min.y)));
+}
+
+ImU32 PaletteColor(int index, float alpha) {
+  ImU32 c = kPalette[((index % kPaletteSize) + kPaletteSize) % kPaletteSize];
+  return (c & 0x00FFFFFFu) | ((ImU32)(std::clamp(alpha, 0.0f, 1.0f) * 255.0f) << 24);
+}
+
+std::vector<Tick> ComputeTicks(double min, double max, Scale scale, Unit unit, float pixels) {
+  std::vector<Tick> out;
+  if (!(max > min) || !std::isfinite(min) || !std::isfinite(max)) return out;
+  if (scale == Scale::kLinear) {
+    LinearTicks(min, max, unit, pixels, out, Scale::kLinear);
+    return out;
+  }
+  if (min <= 0) return out;
+  double d0 = std::log10(min), d1 = std::log10(max);
+  if (d1 - d0 < 0.9) {  // less than a decade: nice linear values placed on the log axis
+    LinearTicks(min, max, unit, pixels, out, Scale::kLog10);
+    return out;
+  }
+  int e0 = (int)std::floor(d0), e1 = (int)std::ceil(d1);
+  int decades = std::max(1, e1 - e0);
+  int every = 1;  // label every decade unless they would crowd
+  while (pixels / (decades / (double)every) < 45.0 && every < 100) every *= 2;
+  bool minors = pixels / decades > 40.0;
+  for (int e = e0; e <= e1; ++e) {
+    double v = std::pow(10.0, e);
+    if (v >= min * (1 - 1e-9) && v <= max * (1 + 1e-9)) {
+      bool labelled = (e % every) == 0;
+      out.push_back({v, labelled, labelled ? FormatLog(v) : ""});
+    }
+    if (minors)
+      for (int k = 2; k <= 9; ++k) {
+        double m = k * v;
+        if (m > min && m < max) out.push_back({m, false, ""});
+      }
+  }
+  return out;
+}
+
+void NewFrame() { g_frame_plots.clear(); }
+
+const std::vector<PlotInfo>& FramePlots() { return g_frame_plots; }
+
+bool BeginPlot(const char* title_id, ImVec2 size, int flags) {
+  IM_ASSERT(!g.active && "plot::BeginPlot: missing plot::EndPlot() for the previous plot");
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  if (window->SkipItems) return false;
+  g = Current();
+  g.id = window->GetID(title_id);
+  g.flags = flags;
+  const char* end = ImGui::FindRenderedTextEnd(title_id);
+  g.title.assign(title_id, end);
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (size.x <= 0) size.x = std::max(120.0f, avail.x + (size.x < 0 ? size.x + 1 : 0));
+  if (size.y <= 0) size.y = std::max(100.0f, avail.y > 0 ? avail.y : 300.0f);
+  ImVec2 pos = window->DC.CursorPos;
+  g.frame = ImRect(pos, ImVec2(pos.x + size.x, pos.y + size.y));
+  ImGui::ItemSize(g.frame);
+  if (!ImGui::ItemAdd(g.frame, g.id)) return false;
+  if (!(flags & kPlotFlags_NoInteraction)) {
+    bool hovered = false, held = false;
+    ImGui::ButtonBehavior(g.frame, g.id, &hovered, &held,
+                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_PressedOnClick);
+    if (hovered) ImGui::SetItemUsingMouseWheel();
+  }
+  g.active = true;
+  return true;
+}
+
+void SetupAxis(Axis axis, const char* label, Scale scale, Unit unit) {
+  IM_ASSERT(g.active && "plot::SetupAxis must be called between BeginPlot and EndPlot");
+  AxisState& a = g.axis[axis == Axis::kX ? 0 : 1];
+  a.label = label ? label : "";
+  a.scale = scale;
+  a.unit = unit;
+}
+
+void SetupAxisLimits(Axis axis, double min, double max, bool always) {
+  IM_ASSERT(g.active && "plot::SetupAxisLimits must be called between BeginPlot and EndPlot");
+  if (axis == Axis::kX) { g.set_x[0] = min; g.set_x[1] = max; g.x_limits_set = true; g.x_limits_always = always; }
+  else { g.set_y[0] = min; g.set_y[1] = max; g.y_limits_set = true; g.y_limits_always = always; }
+}
+
+void SetupLinkX(double* range2) { g.link_x = range2; }
+void SetupFit() { g.fit = true; }
+void SetupLegend(bool show) { g.legend = show; }
+
+static void AddItem(ItemKind kind, const char* label, const double* x, const double* y,
+                    const double* y2, int n, const ItemSpec& spec) {
+  IM_ASSERT(g.active && "plot::Plot* must be called between BeginPlot and EndPlot");
+  Item it;
+  it.kind = kind;
+  it.label = label ? label : "";
+  it.display = it.label.substr(0, it.label.find("##"));
+  it.x = x; it.y = y; it.y2 = y2; it.n = std::max(0, n);
+  it.spec = spec;
+  int c = spec.color >= 0 ? spec.color : g.next_color++;
+  it.color = PaletteColor(c);
+  g.items.push_back(std::move(it));
+}
+
+void PlotLine(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec) {
+  AddItem(ItemKind::kLine, label, xs, ys, nullptr, n, spec);
+}
+void PlotScatter(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec) {
+  ItemSpec s = spec;
+  if (s.marker == Marker::kNone) s.marker = Marker::kCircle;
+  AddItem(ItemKind::kScatter, label, xs, ys, nullptr, n, s);
+}
+void PlotShaded(const char* label, const double* xs, const double* lo, const double* hi, int n,
+                const ItemSpec& spec) {
+  AddItem(ItemKind::kShaded, label, xs, lo, hi, n, spec);
+}
+void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec) {
+  AddItem(ItemKind::kVLines, label, xs, nullptr, nullptr, n, spec);
+}
+
+void EndPlot() {
+  IM_ASSERT(g.active && "plot::EndPlot without a successful plot::BeginPlot");
+  g.active = false;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImGuiIO& io = ImGui::GetIO();
+  PlotState& st = g_states[g.id];
+  const AxisState& ax = g.axis[0];
+  const AxisState& ay = g.axis[1];
+  const bool interactive = !(g.flags & kPlotFlags_NoInteraction);
+  const float font = ImGui::GetFontSize();
+
+  // ---- ranges: explicit limits, link, or fit to the visible items ----
+  bool need_fit = g.fit || !st.fitted || !Usable(st.x_min, ax.scale) || !Usable(st.y_min, ay.scale) ||
+                  !Usable(st.x_max, ax.scale) || !Usable(st.y_max, ay.scale);
+  if (need_fit) {
+    Extents ex, ey;
+    bool lines_only_x = true;
+    for (const Item& it : g.items) {
+      if (st.hidden[it.label]) continue;
+      for (int i = 0; i < it.n; ++i) {
+        ex.Add(it.x[i], ax.scale);
+        if (it.kind == ItemKind::kVLines) continue;
+        if (!Usable(it.x[i], ax.scale)) continue;
+        ey.Add(it.y[i], ay.scale);
+        if (it.y2) ey.Add(it.y2[i], ay.scale);
+      }
+      if (it.kind == ItemKind::kScatter) lines_only_x = false;
+    }
+    FitRange(ex, ax.scale, !lines_only_x, st.x_min, st.x_max);
+    FitRange(ey, ay.scale, true, st.y_min, st.y_max);
+    st.fitted = true;
+    if (g.link_x && (g.fit || std::isnan(g.link_x[0]))) { g.link_x[0] = st.x_min; g.link_x[1] = st.x_max; }
+  }
+  if (g.x_limits_set && (g.x_limits_always || need_fit)) { st.x_min = g.set_x[0]; st.x_max = g.set_x[1]; }
+  if (g.y_limits_set && (g.y_limits_always || need_fit)) { st.y_min = g.set_y[0]; st.y_max = g.set_y[1]; }
+  if (g.link_x && std::isfinite(g.link_x[0])) { st.x_min = g.link_x[0]; st.x_max = g.link_x[1]; }
+
+  // ---- layout: title, tick labels, axis labels ----
+  const bool show_title = !(g.flags & kPlotFlags_NoTitle) && !g.title.empty();
+  float top = g.frame.Min.y + (show_title ? font * 1.5f : font * 0.6f);
+  float bottom = g.frame.Max.y - font * 1.5f - (ax.label.empty() ? 0.0f : font * 1.3f);
+  std::vector<Tick> yt = ComputeTicks(st.y_min, st.y_max, ay.scale, ay.unit, std::max(10.0f, bottom - top));
+  float ylab_w = 0.0f;
+  for (const Tick& t : yt)
+    if (!t.label.empty()) ylab_w = std::max(ylab_w, ImGui::CalcTextSize(t.label.c_str()).x);
+  float left = g.frame.Min.x + ylab_w + font * 0.8f + (ay.label.empty() ? 0.0f : font * 1.4f);
+  float right = g.frame.Max.x - font * 1.9f;  // room for half of the last x tick label
+  ImRect area(ImVec2(left, top), ImVec2(std::max(left + 10, right), std::max(top + 10, bottom)));
+
+  PlotInfo info;
+  info.title = g.title;
+  info.area_min = area.Min;
+  info.area_max = area.Max;
+  info.x_min = st.x_min; info.x_max = st.x_max; info.y_min = st.y_min; info.y_max = st.y_max;
+  info.x_scale = ax.scale; info.y_scale = ay.scale;
+
+  // ---- interaction: wheel zoom, drag pan, box zoom, double-click fit ----
+  const bool hovered = interactive && ImGui::IsItemHovered() && area.Contains(io.MousePos);
+  if (interactive) {
+    auto to_t = [&](double v, Scale s) { return Fwd(v, s); };
+    double tx0 = to_t(st.x_min, ax.scale), tx1 = to_t(st.x_max, ax.scale);
+    double ty0 = to_t(st.y_min, ay.scale), ty1 = to_t(st.y_max, ay.scale);
+    double mx = tx0 + (io.MousePos.x - area.Min.x) / area.GetWidth() * (tx1 - tx0);
+    double my = ty1 - (io.MousePos.y - area.Min.y) / area.GetHeight() * (ty1 - ty0);
+    bool changed = false;
+    if (hovered && io.MouseWheel != 0.0f) {
+      double f = std::pow(0.85, io.MouseWheel);
+      bool only_x = io.KeyShift, only_y = io.KeyCtrl;
+      if (!only_y) { tx0 = mx + (tx0 - mx) * f; tx1 = mx + (tx1 - mx) * f; }
+      if (!only_x) { ty0 = my + (ty0 - my) * f; ty1 = my + (ty1 - my) * f; }
+      changed = true;
+    }
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f)) {
+      double dx = -io.MouseDelta.x / area.GetWidth() * (tx1 - tx0);
+      double dy = io.MouseDelta.y / area.GetHeight() * (ty1 - ty0);
+      tx0 += dx; tx1 += dx; ty0 += dy; ty1 += dy;
+      changed = true;
+    }
+    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      st.box_zooming = true;
+      st.box_start = io.MousePos;
+    }
+    if (st.box_zooming) {
+      ImVec2 a = st.box_start, b = io.MousePos;
+      dl->AddRectFilled(ImMin(a, b), ImMax(a, b), IM_COL32(30, 120, 200, 40));
+      dl->AddRect(ImMin(a, b), ImMax(a, b), IM_COL32(30, 120, 200, 200));
+      if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+        st.box_zooming = false;
+        if (std::fabs(a.x - b.x) > 4 && std::fabs(a.y - b.y) > 4) {
+          auto px_to_tx = [&](float px) { return tx0 + (px - area.Min.x) / area.GetWidth() * (tx1 - tx0); };
+          auto px_to_ty = [&](float py) { return ty1 - (py - area.Min.y) / area.GetHeight() * (ty1 - ty0); };
+          double nx0 = px_to_tx(std::min(a.x, b.x)), nx1 = px_to_tx(std::max(a.x, b.x));
+          double ny0 = px_to_ty(std::max(a.y, b.y)), ny1 = px_to_ty(std::min(a.y, b.y));
+          tx0 = nx0; tx1 = nx1; ty0 = ny0; ty1 = ny1;
+          changed = true;
+        }
+      }
+    }
+    if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+      st.fitted = false;  // re-fit next frame
+      if (g.link_x) g.link_x[0] = kNaN;
+    }
+    if (changed && tx1 - tx0 > 1e-12 && ty1 - ty0 > 1e-12 && std::fabs(tx0) < 300 && std::fabs(tx1) < 300) {
+      st.x_min = Inv(tx0, ax.scale); st.x_max = Inv(tx1, ax.scale);
+      st.y_min = Inv(ty0, ay.scale); st.y_max = Inv(ty1, ay.scale);
+      if (g.link_x) { g.link_x[0] = st.x_min; g.link_x[1] = st.x_max; }
+    }
+  }
+
+  // ---- frame, grid, ticks ----
+  const ImU32 col_bg = IM_COL32(255, 255, 255, 255);
+  const ImU32 col_grid = IM_COL32(0, 0, 0, 38);
+  const ImU32 col_grid_minor = IM_COL32(0, 0, 0, 16);
+  const ImU32 col_text = IM_COL32(20, 20, 20, 255);
+  const ImU32 col_axis = IM_COL32(60, 60, 60, 255);
+  dl->AddRectFilled(area.Min, area.Max, col_bg);
+  std::vector<Tick> xt = ComputeTicks(st.x_min, st.x_max, ax.scale, ax.unit, area.GetWidth());
+  for (const Tick& t : xt) {
+    float px = info.DataToPixel(t.value, st.y_min).x;
+    if (px < area.Min.x - 0.5f || px > area.Max.x + 0.5f) continue;
+    dl->AddLine(ImVec2(px, area.Min.y), ImVec2(px, area.Max.y), t.major ? col_grid : col_grid_minor);
+    dl->AddLine(ImVec2(px, area.Max.y), ImVec2(px, area.Max.y + (t.major ? 5.0f : 3.0f)), col_axis);
+    if (!t.label.empty()) {
+      ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
+      dl->AddText(ImVec2(px - ts.x * 0.5f, area.Max.y + 6.0f), col_text, t.label.c_str());
+    }
+  }
+  for (const Tick& t : yt) {
+    float py = info.DataToPixel(st.x_min, t.value).y;
+    if (py < area.Min.y - 0.5f || py > area.Max.y + 0.5f) continue;
+    dl->AddLine(ImVec2(area.Min.x, py), ImVec2(area.Max.x, py), t.major ? col_grid : col_grid_minor);
+    dl->AddLine(ImVec2(area.Min.x - (t.major ? 5.0f : 3.0f), py), ImVec2(area.Min.x, py), col_axis);
+    if (!t.label.empty()) {
+      ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
+      dl->AddText(ImVec2(area.Min.x - 7.0f - ts.x, py - ts.y * 0.5f), col_text, t.label.c_str());
+    }
+  }
+  if (show_title) {
+    ImVec2 ts = ImGui::CalcTextSize(g.title.c_str());
+    dl->AddText(ImVec2(area.GetCenter().x - ts.x * 0.5f, g.frame.Min.y + font * 0.2f), col_text, g.title.c_str());
+  }
+  if (!ax.label.empty()) {
+    ImVec2 ts = ImGui::CalcTextSize(ax.label.c_str());
+    dl->AddText(ImVec2(area.GetCenter().x - ts.x * 0.5f, area.Max.y + font * 1.45f), col_text, ax.label.c_str());
+  }
+  if (!ay.label.empty())
+    AddTextVertical(dl, ImVec2(area.Min.x + 2.0f, area.Min.y + 2.0f),
+                    ImVec2(g.frame.Min.x + font * 0.7f, area.GetCenter().y), col_text, ay.label.c_str());
+
+  // ---- items, clipped to the data area ----
+  dl->PushClipRect(area.Min, area.Max, true);
+  std::vector<ImVec2> pts;
+  for (const Item& it : g.items) {
+    if (st.hidden[it.label]) continue;
+    const ItemSpec& sp = it.spec;
+    switch (it.kind) {
+      case ItemKind::kShaded: {
+        ImU32 fill = (it.color & 0x00FFFFFFu) | ((ImU32)(sp.fill_alpha * 255) << 24);
+        for (int i = 1; i < it.n; ++i) {
+          if (!Usable(it.x[i - 1], ax.scale) || !Usable(it.x[i], ax.scale) ||
+              !Usable(it.y[i - 1], ay.scale) || !Usable(it.y[i], ay.scale) ||
+              !Usable(it.y2[i - 1], ay.scale) || !Usable(it.y2[i], ay.scale))
+            continue;
+          dl->AddQuadFilled(info.DataToPixel(it.x[i - 1], it.y[i - 1]), info.DataToPixel(it.x[i - 1], it.y2[i - 1]),
+                            info.DataToPixel(it.x[i], it.y2[i]), info.DataToPixel(it.x[i], it.y[i]), fill);
+        }
+        break;
+      }
+      case ItemKind::kVLines:
+        for (int i = 0; i < it.n; ++i) {
+          if (!Usable(it.x[i], ax.scale)) continue;
+          float px = info.DataToPixel(it.x[i], st.y_min).x;
+          AddDashedPolyline(dl, {ImVec2(px, area.Min.y), ImVec2(px, area.Max.y)}, it.color,
+                            std::max(1.0f, sp.line_width * 0.75f), sp.style);
+        }
+        break;
+      case ItemKind::kLine:
+      case ItemKind::kScatter: {
+        if (it.kind == ItemKind::kLine) {
+          pts.clear();
+          for (int i = 0; i < it.n; ++i) {
+            if (!Usable(it.x[i], ax.scale) || !Usable(it.y[i], ay.scale)) {
+              AddDashedPolyline(dl, pts, it.color, sp.line_width, sp.style);
+              pts.clear();
+              continue;
+            }
+            pts.push_back(info.DataToPixel(it.x[i], it.y[i]));
+          }
+          AddDashedPolyline(dl, pts, it.color, sp.line_width, sp.style);
+        }
+        if (sp.marker != Marker::kNone)
+          for (int i = 0; i < it.n; ++i)
+            if (Usable(it.x[i], ax.scale) && Usable(it.y[i], ay.scale))
+              DrawMarker(dl, info.DataToPixel(it.x[i], it.y[i]), sp.marker, sp.marker_size, it.color);
+        break;
+      }
+    }
+  }
+
+  // ---- hover read-out of the nearest point ----
+  if (hovered && !st.box_zooming) {
+    float best = 20.0f * 20.0f;
+    const Item* best_item = nullptr;
+    int best_i = -1;
+    for (const Item& it : g.items) {
+      if (st.hidden[it.label] || it.kind == ItemKind::kVLines || it.kind == ItemKind::kShaded) continue;
+      for (int i = 0; i < it.n; ++i) {
+        if (!Usable(it.x[i], ax.scale) || !Usable(it.y[i], ay.scale)) continue;
+        ImVec2 p = info.DataToPixel(it.x[i], it.y[i]);
+        float d = (p.x - io.MousePos.x) * (p.x - io.MousePos.x) + (p.y - io.MousePos.y) * (p.y - io.MousePos.y);
+        if (d < best) { best = d; best_item = &it; best_i = i; }
+      }
+    }
+    if (best_item) {
+      ImVec2 p = info.DataToPixel(best_item->x[best_i], best_item->y[best_i]);
+      dl->AddCircle(p, 5.0f, best_item->color, 12, 2.0f);
+      ImGui::BeginTooltip();
+      ImGui::TextUnformatted(best_item->display.c_str());
+      ImGui::Text("x = %.6g   y = %.6g", best_item->x[best_i], best_item->y[best_i]);
+      ImGui::EndTooltip();
+    }
+  }
+  dl->PopClipRect();
+  dl->AddRect(area.Min, area.Max, col_axis);
+
+  // ---- legend (top right, inside); click an entry to hide/show its item ----
+  if (g.legend && !(g.flags & kPlotFlags_NoLegend)) {
+    std::vector<const Item*> entries;
+    for (const Item& it : g.items)
+      if (!it.display.empty()) entries.push_back(&it);
+    if (!entries.empty()) {
+      float w = 0.0f;
+      for (const Item* it : entries) w = std::max(w, ImGui::CalcTextSize(it->display.c_str()).x);
+      const float row = font * 1.25f, swatch = font * 1.6f, pad = font * 0.4f;
+      ImVec2 bmax(area.Max.x - pad, area.Min.y + pad + row * entries.size() + pad);
+      ImVec2 bmin(bmax.x - (w + swatch + 3 * pad), area.Min.y + pad);
+      dl->AddRectFilled(bmin, bmax, IM_COL32(255, 255, 255, 225));
+      dl->AddRect(bmin, bmax, IM_COL32(0, 0, 0, 80));
+      for (size_t k = 0; k < entries.size(); ++k) {
+        const Item* it = entries[k];
+        bool hidden = st.hidden[it->label];
+        float y = bmin.y + pad + row * (k + 0.5f);
+        ImVec2 a(bmin.x + pad, y), b(bmin.x + pad + swatch, y);
+        ImU32 c = hidden ? IM_COL32(180, 180, 180, 255) : it->color;
+        if (it->kind == ItemKind::kShaded) {
+          dl->AddRectFilled(ImVec2(a.x, y - row * 0.3f), ImVec2(b.x, y + row * 0.3f),
+                            (c & 0x00FFFFFFu) | ((ImU32)(it->spec.fill_alpha * 255) << 24));
+        } else if (it->kind == ItemKind::kScatter) {
+          DrawMarker(dl, ImVec2((a.x + b.x) * 0.5f, y), it->spec.marker, it->spec.marker_size, c);
+        } else {
+          AddDashedPolyline(dl, {a, b}, c, it->spec.line_width, it->spec.style);
+          if (it->spec.marker != Marker::kNone)
+            DrawMarker(dl, ImVec2((a.x + b.x) * 0.5f, y), it->spec.marker, it->spec.marker_size, c);
+        }
+        dl->AddText(ImVec2(b.x + pad, y - font * 0.5f), hidden ? IM_COL32(150, 150, 150, 255) : col_text,
+                    it->display.c_str());
+        ImRect hit(ImVec2(bmin.x, y - row * 0.5f), ImVec2(bmax.x, y + row * 0.5f));
+        if (interactive && hit.Contains(io.MousePos) && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+          st.hidden[it->label] = !hidden;
+      }
+    }
+  }
+  g_frame_plots.push_back(info);
+  g.items.clear();
+}
+
+}  // namespace ew::plot
