@@ -20,12 +20,34 @@ option(EIGENWORK_BUILD_UI "Build the ImGui UI and its runners (OFF: engine and e
 
 if(EMSCRIPTEN)
   set(EIGENWORK_WASM ON)
+  # The engine reports bad input with exceptions (ew::InputError): they must work in WASM too.
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
 else()
   set(EIGENWORK_WASM OFF)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
+if(EIGENWORK_WASM)
+  # Header-only Debian packages used by the WASM build. /usr/include itself must not be on the
+  # include path (it would shadow emscripten's libc headers), so each library gets a folder of
+  # its own with a link to the Debian headers.
+  set(EW_WASM_INCLUDE ${CMAKE_BINARY_DIR}/debian-headers)
+  file(MAKE_DIRECTORY ${EW_WASM_INCLUDE})
+  foreach(dir nlohmann Spectra)
+    if(NOT EXISTS ${EW_WASM_INCLUDE}/${dir})
+      file(CREATE_LINK /usr/include/${dir} ${EW_WASM_INCLUDE}/${dir} SYMBOLIC)
+    endif()
+  endforeach()
+  add_library(Eigen3::Eigen INTERFACE IMPORTED)
+  set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include/eigen3)
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  set_target_properties(nlohmann_json::nlohmann_json PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${EW_WASM_INCLUDE})
+  set(SPECTRA_INCLUDE_DIR ${EW_WASM_INCLUDE})
+  set(STB_INCLUDE_DIR /usr/include/stb)
+else()
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(nlohmann_json 3.10 REQUIRED)
+endif()
 
 include(cmake/Dependencies.cmake)
 

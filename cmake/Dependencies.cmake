@@ -21,9 +21,11 @@ else()
   target_link_libraries(ew_nlopt INTERFACE PkgConfig::NLOPT)
 endif()
 
-# Spectra and stb are header-only Debian packages.
-find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
-find_path(STB_INCLUDE_DIR stb_image_write.h PATHS /usr/include/stb REQUIRED)
+# Spectra and stb are header-only Debian packages (WASM: set in the top-level CMakeLists).
+if(NOT EIGENWORK_WASM)
+  find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+  find_path(STB_INCLUDE_DIR stb_image_write.h PATHS /usr/include/stb REQUIRED)
+endif()
 
 # Dear ImGui core from the Debian source package (the binary package lacks the sources the WASM
 # build needs; one version everywhere keeps the three runners identical).

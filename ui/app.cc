@@ -268,12 +268,13 @@ void App::Frame() {
   plot::NewFrame();
   PollJobs();
   MenuBar();
+  // Layout below the menu bar. WorkPos only accounts for the menu bar from the next frame on,
+  // so the offset is taken from the menu bar height directly.
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float menu_h = ImGui::GetFrameHeight();
-  const float W = vp->WorkSize.x, H = vp->WorkSize.y;
-  const ImVec2 o(vp->WorkPos.x, vp->WorkPos.y);
+  const ImVec2 o(vp->Pos.x, vp->Pos.y + menu_h);
+  const float W = vp->Size.x, H = vp->Size.y - menu_h;
   const ImGuiCond cond = fixed_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  (void)menu_h;
   const float left_w = std::max(260.0f, W * 0.30f);
   const float log_h = std::max(120.0f, H * 0.22f);
   if (show_project_) {
@@ -292,8 +293,9 @@ void App::Frame() {
     BodeView();
   }
   if (show_results_ && !fixed_layout_) {
-    ImGui::SetNextWindowPos(ImVec2(o.x + left_w + 30, o.y + 30), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.8f, (H - log_h) * 0.8f), ImGuiCond_FirstUseEver);
+    // Over the Bode view, slightly offset, so that both stay reachable.
+    ImGui::SetNextWindowPos(ImVec2(o.x + left_w + 40, o.y + 40), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.85f, (H - log_h) * 0.85f), ImGuiCond_FirstUseEver);
     ResultsView();
   }
   if (show_about_) AboutWindow();
@@ -301,12 +303,33 @@ void App::Frame() {
   FileDialog();
 }
 
+void App::Mark(const std::string& name) { automation_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+
+std::vector<std::string> App::OpenWindows() const {
+  std::vector<std::string> w;
+  if (show_project_) w.push_back("Project");
+  if (show_log_) w.push_back("Log");
+  if (show_bode_) w.push_back("Bode plot");
+  if (show_results_) w.push_back("Study results");
+  if (show_about_) w.push_back("About eigenwork");
+  return w;
+}
+
 void App::MenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::BeginMenu("Open example")) {
-      for (const auto& f : ExampleFiles())
-        if (ImGui::MenuItem(fs::path(f).filename().string().c_str())) OpenProjectFile(f);
+  // A menu's rectangle is recorded while it is closed (once open, the last item is its popup).
+  auto menu = [&](const char* label, const std::string& key) {
+    bool open = ImGui::BeginMenu(label);
+    if (!open) Mark(key);
+    return open;
+  };
+  if (menu("File", "File")) {
+    if (menu("Open example", "File>Open example")) {
+      for (const auto& f : ExampleFiles()) {
+        std::string n = fs::path(f).filename().string();
+        if (ImGui::MenuItem(n.c_str())) OpenProjectFile(f);
+        Mark("File>Open example>" + n);
+      }
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem(platform::IsBrowser() ? "Open (upload)..." : "Open...")) {
@@ -320,7 +343,7 @@ void App::MenuBar() {
       show_results_ = true, Log(LogLevel::kInfo, "use the Export PNG button above a figure in the Bode or Results view");
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  if (menu("View", "View")) {
     ImGui::MenuItem("Project", nullptr, &show_project_);
     ImGui::MenuItem("Bode plot", nullptr, &show_bode_);
     ImGui::MenuItem("Study results", nullptr, &show_results_);
@@ -329,8 +352,9 @@ void App::MenuBar() {
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Help")) {
+  if (menu("Help", "Help")) {
     if (ImGui::MenuItem("About eigenwork")) show_about_ = true;
+    Mark("Help>About eigenwork");
     ImGui::EndMenu();
   }
   if (project_) {

@@ -98,6 +98,11 @@ class App {
 
   std::vector<std::string> ExampleFiles() const;
 
+  /// Screen rectangles (framebuffer pixels) of named menu entries from the last frame, and the
+  /// titles of the open windows: what browser tests use to click through the UI.
+  const std::map<std::string, std::pair<ImVec2, ImVec2>>& automation_items() const { return automation_; }
+  std::vector<std::string> OpenWindows() const;
+
   /// Headless screenshot mode: windows at fixed positions, no autosave.
   void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
   /// Which window the headless screenshot shows as the main view.
@@ -116,6 +121,8 @@ class App {
   void SaveProject(bool save_as);
   void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
   void ProjectChanged();
+  void Mark(const std::string& name);
+  std::map<std::string, std::pair<ImVec2, ImVec2>> automation_;
 
   Options options_;
   bool fonts_dirty_ = true;
@@ -132,7 +139,8 @@ class App {
   std::string selected_study_;
   std::optional<CaptureRequest> capture_;
   // windows
-  bool show_project_ = true, show_log_ = true, show_bode_ = true, show_results_ = true;
+  bool show_project_ = true, show_log_ = true, show_bode_ = true;
+  bool show_results_ = false;  // opens when a study is run
   bool show_about_ = false, show_demo_ = false;
   bool fixed_layout_ = false;
   // native file dialog

@@ -1,0 +1,170 @@
+// Browser end-to-end test: serves build/web on 127.0.0.1, drives Debian's Chromium with
+// playwright-core, opens an example through the File menu, opens Help > About, checks that the
+// canvas shows non-uniform pixels, that bad input is reported while the project is kept, that the
+// open project survives a reload (IndexedDB autosave), and that the console stayed free of errors.
+'use strict';
+const { test, before, after } = require('node:test');
+const assert = require('node:assert');
+const { spawn } = require('node:child_process');
+const fs = require('node:fs');
+const path = require('node:path');
+const zlib = require('node:zlib');
+const { chromium } = require('playwright-core');
+
+const root = path.resolve(__dirname, '..', '..');
+const webDir = path.join(root, 'build', 'web');
+const artifacts = path.join(__dirname, 'artifacts');
+
+let server, baseUrl, browser;
+
+// Minimal PNG decoder (8-bit RGB/RGBA, non-interlaced) for screenshot analysis.
+function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, channels = 4;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString('ascii', pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      channels = data[9] === 6 ? 4 : 3;
+    } else if (type === 'IDAT') idat.push(data);
+    pos += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels, out = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)], line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x++) {
+      const a = x >= channels ? out[y * stride + x - channels] : 0;
+      const b = y > 0 ? out[(y - 1) * stride + x] : 0;
+      const c = x >= channels && y > 0 ? out[(y - 1) * stride + x - channels] : 0;
+      let v = line[x];
+      if (f === 1) v += a; else if (f === 2) v += b; else if (f === 3) v += (a + b) >> 1;
+      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      out[y * stride + x] = v & 255;
+    }
+  }
+  return { width, height, channels, pixels: out };
+}
+
+function distinctColours(img) {
+  const seen = new Set();
+  for (let i = 0; i < img.pixels.length; i += img.channels * 7)
+    seen.add((img.pixels[i] << 16) | (img.pixels[i + 1] << 8) | img.pixels[i + 2]);
+  return seen.size;
+}
+
+before(async () => {
+  assert.ok(fs.existsSync(path.join(webDir, 'index.html')), 'build/web/index.html missing: run make web');
+  server = spawn('python3', [path.join(root, 'web', 'serve.py'), '--dir', webDir, '--port', '0', '--quiet']);
+  baseUrl = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error('server did not start')), 10000);
+    server.stdout.on('data', (d) => {
+      const m = String(d).match(/http:\/\/127\.0\.0\.1:(\d+)\//);
+      if (m) { clearTimeout(timer); resolve(m[0]); }
+    });
+  });
+  browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader',
+           '--enable-unsafe-swiftshader'],
+  });
+  fs.mkdirSync(artifacts, { recursive: true });
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) server.kill();
+});
+
+async function status(page) { return page.evaluate(() => window.ewStatus()); }
+
+async function waitFrames(page, n = 3) {
+  for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+}
+
+async function clickItem(page, name, { hoverOnly = false } = {}) {
+  let st;
+  for (let i = 0; i < 30; i++) {
+    st = await status(page);
+    if (st.items[name]) break;
+    await waitFrames(page, 1);
+  }
+  const r = st.items[name];
+  assert.ok(r, `UI item "${name}" not found; items: ${Object.keys(st.items).join(', ')}`);
+  const x = (r[0] + r[2]) / 2 / st.dpr, y = (r[1] + r[3]) / 2 / st.dpr;
+  await page.mouse.move(x, y);
+  await waitFrames(page, 3);
+  if (!hoverOnly) {
+    await page.mouse.down();
+    await waitFrames(page, 2);
+    await page.mouse.up();
+  }
+  await waitFrames(page, 3);
+}
+
+test('workbench loads, menus work, bad input is reported, project survives reload', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('pageerror', (e) => problems.push(String(e)));
+
+  await page.goto(baseUrl);
+  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
+  await waitFrames(page, 5);
+  let st = await status(page);
+  assert.strictEqual(st.project, 'Two-mode flexible structure');
+  assert.deepStrictEqual(st.framebuffer, [1280, 800]);
+
+  // File > Open example > statespace_bode.json through the menus.
+  await clickItem(page, 'File');
+  await clickItem(page, 'File>Open example', { hoverOnly: true });
+  await clickItem(page, 'File>Open example>statespace_bode.json');
+  st = await status(page);
+  assert.ok(st.log.some((l) => l.startsWith('opened statespace_bode.json')), st.log.join('\n'));
+
+  // Help > About opens the About window.
+  await clickItem(page, 'Help');
+  await clickItem(page, 'Help>About eigenwork');
+  st = await status(page);
+  assert.ok(st.windows.includes('About eigenwork'), st.windows.join(', '));
+
+  // The canvas shows a real picture (menu, panels, the Bode plot), not a uniform colour.
+  const shot = await page.screenshot({ path: path.join(artifacts, 'workbench.png') });
+  const img = decodePng(shot);
+  assert.strictEqual(img.width, 1280);
+  assert.ok(distinctColours(img) > 50, `only ${distinctColours(img)} colours on screen`);
+
+  // Bad input through the upload path: reported with its JSON path, the open project is kept.
+  const errorsBefore = st.errors;
+  await page.setInputFiles('#upload', { name: 'broken.json', mimeType: 'application/json',
+    buffer: Buffer.from('{"eigenwork": 1, "name": "broken", "model": {"type": "statespace", "A": [[1, 2]]}}') });
+  await page.waitForFunction((n) => window.ewStatus().errors > n, errorsBefore, { timeout: 10000 });
+  st = await status(page);
+  assert.strictEqual(st.project, 'Two-mode flexible structure');
+  assert.ok(st.log.some((l) => l.includes('model.A: expected a square matrix')), st.log.join('\n'));
+
+  // A valid upload replaces the project and is autosaved; it survives a reload.
+  const edited = JSON.parse(fs.readFileSync(path.join(root, 'assets', 'examples', 'statespace_bode.json'), 'utf8'));
+  edited.name = 'Edited in the browser';
+  const savedBefore = await page.evaluate(() => window.ewSaved);
+  await page.setInputFiles('#upload', { name: 'edited.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(edited)) });
+  await page.waitForFunction((n) => window.ewSaved > n, savedBefore, { timeout: 10000 });
+  await page.reload();
+  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
+  await waitFrames(page, 3);
+  st = await status(page);
+  assert.strictEqual(st.project, 'Edited in the browser');
+
+  await page.screenshot({ path: path.join(artifacts, 'workbench_reloaded.png') });
+  // The only errors allowed are the ones the test provoked on purpose (in the app's log, not
+  // the console).
+  assert.deepStrictEqual(problems, []);
+  await context.close();
+});

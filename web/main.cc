@@ -1,0 +1,109 @@
+// Browser runner: Emscripten + WebGL2, emscripten_set_main_loop around App::Frame. The canvas
+// fills the window; it is sized in device pixels (CSS size x devicePixelRatio) and the UI is
+// scaled by the same factor, so text stays crisp on HiDPI screens.
+#include <GLFW/glfw3.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cmath>
+#include <string>
+
+#include "app.h"
+#include "gl_headers.h"
+#include "io/json_reader.h"
+
+namespace {
+ew::ui::App* g_app = nullptr;
+GLFWwindow* g_window = nullptr;
+int g_fb_w = 0, g_fb_h = 0;
+std::string g_status;
+
+void Frame() {
+  double css_w = 0, css_h = 0;
+  emscripten_get_element_css_size("#canvas", &css_w, &css_h);
+  const double dpr = emscripten_get_device_pixel_ratio();
+  int w = std::max(1, (int)std::lround(css_w * dpr)), h = std::max(1, (int)std::lround(css_h * dpr));
+  if (w != g_fb_w || h != g_fb_h) {
+    // Not glfwSetWindowSize: emscripten's GLFW requests fullscreen when the size equals the
+    // screen's, which the browser refuses outside a user gesture.
+    emscripten_set_canvas_element_size("#canvas", w, h);
+    g_fb_w = w;
+    g_fb_h = h;
+  }
+  if (g_app->SetUiScale((float)dpr)) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  // The UI works in device pixels (mouse positions from emscripten's GLFW are scaled to the
+  // canvas' pixel size as well), with fonts and sizes scaled by the device pixel ratio.
+  ImGui::GetIO().DisplaySize = ImVec2((float)g_fb_w, (float)g_fb_h);
+  ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  ImGui::NewFrame();
+  g_app->Frame();
+  ImGui::Render();
+  glViewport(0, 0, g_fb_w, g_fb_h);
+  glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  g_app->AfterRender(g_fb_w, g_fb_h);
+}
+}  // namespace
+
+extern "C" {
+// Called from web/shell.html: an uploaded file or the autosaved project.
+EMSCRIPTEN_KEEPALIVE int ew_open_text(const char* name, const char* text) {
+  return g_app && g_app->OpenProjectText(text, name) ? 1 : 0;
+}
+EMSCRIPTEN_KEEPALIVE int ew_open_example(const char* file) {
+  return g_app && g_app->OpenProjectFile(std::string("/assets/examples/") + file) ? 1 : 0;
+}
+// A JSON summary for tests and the page: open project, log counts and the last log lines.
+EMSCRIPTEN_KEEPALIVE const char* ew_status() {
+  ew::io::Json j;
+  j["project"] = g_app && g_app->project() ? g_app->project()->name : "";
+  int errors = 0;
+  ew::io::Json lines = ew::io::Json::array();
+  if (g_app)
+    for (const auto& e : g_app->log()) {
+      errors += e.level == ew::ui::LogLevel::kError;
+      lines.push_back((e.level == ew::ui::LogLevel::kError ? "error: " : "") + e.text);
+    }
+  while (lines.size() > 20) lines.erase(lines.begin());
+  j["errors"] = errors;
+  j["log"] = lines;
+  j["framebuffer"] = {g_fb_w, g_fb_h};
+  j["dpr"] = emscripten_get_device_pixel_ratio();
+  j["windows"] = g_app ? g_app->OpenWindows() : std::vector<std::string>();
+  ew::io::Json items = ew::io::Json::object();
+  if (g_app)
+    for (const auto& [k, r] : g_app->automation_items()) items[k] = {r.first.x, r.first.y, r.second.x, r.second.y};
+  j["items"] = items;
+  g_status = j.dump();
+  return g_status.c_str();
+}
+}
+
+int main() {
+  if (!glfwInit()) return 1;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  g_window = glfwCreateWindow(1280, 800, "eigenwork", nullptr, nullptr);
+  if (!g_window) return 1;
+  glfwMakeContextCurrent(g_window);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  static ew::ui::App app({"/assets", (float)emscripten_get_device_pixel_ratio()});
+  g_app = &app;
+  app.Setup();
+  ImGui_ImplGlfw_InitForOpenGL(g_window, true);
+  ImGui_ImplOpenGL3_Init("#version 300 es");
+  EM_ASM({ if (Module.ewReady) Module.ewReady(); });
+  emscripten_set_main_loop(Frame, 0, 1);
+  return 0;
+}
