@@ -32,6 +32,8 @@ constexpr const char* kUsage =
     "      Renders the whole workbench with the project open and its studies run.\n"
     "  studies PROJECT.json\n"
     "      Lists the project's studies and the figures each produces.\n"
+    "  check PROJECT.json [--out FILE.json]\n"
+    "      Validates the project; writes it back normalized (matrices row by row) with --out.\n"
     "  --version   versions of eigenwork and its libraries\n"
     "  COMMAND --help   help of one command\n"
     "\n"
@@ -120,7 +122,9 @@ int main(int argc, char** argv) {
               "  DIR/FIG.png per figure; without --study, DIR/NAME/ for every study.\n"},
       {"render", "usage: eigenwork-headless render PROJECT.json --study NAME --figure FIG --out FILE.png [--size WxH]\n"},
       {"screenshot", "usage: eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH]\n"},
-      {"studies", "usage: eigenwork-headless studies PROJECT.json\n"}};
+      {"studies", "usage: eigenwork-headless studies PROJECT.json\n"},
+      {"check", "usage: eigenwork-headless check PROJECT.json [--out FILE.json]\n"
+                "  Exit 0 and 'ok' when the project is valid; 2 and the reason (JSON path) otherwise.\n"}};
   auto it = help.find(a.command);
   if (it == help.end()) Usage("unknown command " + a.command);
   if (a.help) {
@@ -135,6 +139,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     ew::io::Project project = ew::io::LoadProjectFile(a.project);
+    if (a.command == "check") {
+      if (!a.out.empty()) ew::io::WriteFileAtomic(a.out, ew::io::SerializeProject(project));
+      std::printf("ok: %s (%zu studies)\n", project.name.c_str(), project.studies.size());
+      return 0;
+    }
     if (a.command == "studies") {
       for (const auto& s : project.studies) {
         const ew::StudyType* t = ew::FindStudyType(s.type);

@@ -224,6 +224,14 @@ Json ParseJsonText(const std::string& text, const std::string& source_name) {
     std::string detail = pos == std::string::npos ? what : what.substr(pos);
     throw InputError(source_name, "malformed JSON at line " + std::to_string(line) + ", column " +
                                       std::to_string(col) + " (" + detail + ")");
+  } catch (const Json::out_of_range& e) {
+    // nlohmann reports 1e999 and the like as out_of_range, without a position.
+    std::string what = e.what();
+    auto pos = what.find("number overflow");
+    throw InputError(source_name, "a number is out of the range of double precision (" +
+                                      (pos == std::string::npos ? what : what.substr(pos)) + ")");
+  } catch (const Json::exception& e) {
+    throw InputError(source_name, std::string("unreadable JSON (") + e.what() + ")");
   }
 }
 

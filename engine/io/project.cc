@@ -74,7 +74,7 @@ Project ParseProject(const std::string& text, const std::string& source_name) {
     static const std::regex kName("[A-Za-z0-9_][A-Za-z0-9_.-]*");
     for (size_t i = 0; i < n; ++i) {
       JsonReader s = studies->At(i);
-      s.RejectUnknownKeys({"name", "type", "settings", "figures", "description"});
+      s.RejectUnknownKeys({"name", "type", "settings", "figures", "description", "validation"});
       StudySpec spec;
       spec.path = s.path();
       JsonReader name = s.Required("name");
@@ -112,6 +112,22 @@ Project ParseProject(const std::string& text, const std::string& source_name) {
           }
         }
       }
+      if (auto d = s.Optional("description")) spec.description = d->String();
+      if (auto v = s.Optional("validation")) {
+        if (!v->IsObject()) v->Fail("an object {quantity: {value, tolerance, source}}");
+        for (auto it = v->value().begin(); it != v->value().end(); ++it) {
+          JsonReader ref(it.value(), v->path() + "." + it.key());
+          ref.RejectUnknownKeys({"value", "tolerance", "relative", "source", "note"});
+          Reference r;
+          r.quantity = it.key();
+          r.value = ref.Required("value").Number();
+          r.tolerance = ref.Required("tolerance").NonNegativeNumber();
+          if (auto rel = ref.Optional("relative")) r.relative = rel->Boolean();
+          r.source = ref.Required("source").String();
+          if (auto n = ref.Optional("note")) r.note = n->String();
+          spec.references.push_back(std::move(r));
+        }
+      }
       p.studies.push_back(std::move(spec));
     }
   }
@@ -128,7 +144,47 @@ std::string ReadTextFile(const std::string& file) {
 
 Project LoadProjectFile(const std::string& file) { return ParseProject(ReadTextFile(file), file); }
 
-std::string SerializeProject(const Project& project) { return project.document.dump(2) + "\n"; }
+namespace {
+bool IsScalar(const Json& j) { return !j.is_array() && !j.is_object(); }
+bool IsScalarArray(const Json& j) {
+  if (!j.is_array()) return false;
+  for (const auto& e : j)
+    if (!IsScalar(e)) return false;
+  return true;
+}
+// 2-space indented JSON that keeps arrays of numbers on one line, so a matrix reads row by row.
+void Pretty(const Json& j, int indent, std::string& out) {
+  const std::string pad(indent, ' '), inner(indent + 2, ' ');
+  if (IsScalar(j) || IsScalarArray(j) || j.empty()) {
+    if (IsScalarArray(j) && !j.empty()) {
+      out += "[";
+      for (size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump();
+      out += "]";
+    } else {
+      out += j.dump();
+    }
+    return;
+  }
+  const bool obj = j.is_object();
+  out += obj ? "{\n" : "[\n";
+  size_t i = 0;
+  for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+    out += inner;
+    if (obj) out += Json(it.key()).dump() + ": ";
+    Pretty(*it, indent + 2, out);
+    out += i + 1 < j.size() ? ",\n" : "\n";
+  }
+  out += pad + (obj ? "}" : "]");
+}
+}  // namespace
+
+std::string PrettyJson(const Json& j) {
+  std::string out;
+  Pretty(j, 0, out);
+  return out + "\n";
+}
+
+std::string SerializeProject(const Project& project) { return PrettyJson(project.document); }
 
 void WriteFileAtomic(const std::string& file, const std::string& text) {
   const std::string tmp = file + ".tmp-eigenwork";

@@ -16,11 +16,23 @@ struct Model {
   std::vector<std::string> input_names, output_names, state_names;
 };
 
+/// A published value a study quantity is checked against (docs/validation.md is built from them).
+struct Reference {
+  std::string quantity;
+  double value = 0.0;
+  double tolerance = 0.0;  // absolute, or relative to |value| when `relative`
+  bool relative = false;
+  std::string source;      // e.g. "thesis A, Table 5-1"
+  std::string note;        // why a difference is expected, if it is
+};
+
 struct StudySpec {
   std::string name;
   std::string type;
   Json settings;                     // validated against the study type at load time
   std::vector<std::string> figures;  // names of the figures to produce (empty = all)
+  std::vector<Reference> references;  // "validation" in the file
+  std::string description;
   std::string path;                  // JSON path, e.g. "studies[0]", for messages
 };
 
@@ -40,7 +52,9 @@ constexpr int kProjectFormatVersion = 1;
 Project ParseProject(const std::string& text, const std::string& source_name);
 /// Reads a file and parses it; an unreadable file is an InputError naming the file.
 Project LoadProjectFile(const std::string& file);
-/// The project as text (2-space indented JSON).
+/// 2-space indented JSON with arrays of numbers kept on one line (matrices read row by row).
+std::string PrettyJson(const Json& j);
+/// The project as text (PrettyJson of the document).
 std::string SerializeProject(const Project& project);
 
 /// Writes `text` to `file` atomically (temporary file in the same folder, flushed, renamed).

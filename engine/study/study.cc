@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 
 #include "study/registry.h"
 
@@ -56,6 +57,20 @@ io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const
   }
   j["tables"] = t;
   j["figures"] = figure_files;
+  io::Json checks = io::Json::array();
+  for (const auto& c : this->checks) {
+    io::Json cj;
+    cj["quantity"] = c.reference.quantity;
+    cj["value"] = std::isfinite(c.value) ? io::Json(c.value) : io::Json(nullptr);
+    cj["reference"] = c.reference.value;
+    cj["tolerance"] = c.reference.tolerance;
+    cj["relative"] = c.reference.relative;
+    cj["source"] = c.reference.source;
+    if (!c.reference.note.empty()) cj["note"] = c.reference.note;
+    cj["pass"] = c.pass;
+    checks.push_back(cj);
+  }
+  j["checks"] = checks;
   j["wall_seconds"] = wall_seconds;
   return j;
 }
@@ -98,6 +113,15 @@ StudyResult RunStudy(const io::Project& project, const StudySpec& study, const R
       r.status = StudyStatus::kError;
       r.message = "quantity " + k + " is not finite";
     }
+  }
+  for (const auto& ref : study.references) {
+    Check c;
+    c.reference = ref;
+    const double* v = r.Find(ref.quantity);
+    c.value = v ? *v : std::numeric_limits<double>::quiet_NaN();
+    const double tol = ref.relative ? ref.tolerance * std::fabs(ref.value) : ref.tolerance;
+    c.pass = v && std::isfinite(*v) && std::fabs(*v - ref.value) <= tol;
+    r.checks.push_back(c);
   }
   if (!study.figures.empty()) {
     std::vector<Figure> keep;

@@ -25,6 +25,13 @@ struct Table {
   std::vector<std::vector<io::Json>> rows;  // cells: numbers or strings
 };
 
+/// One comparison of a computed quantity with its published reference.
+struct Check {
+  io::Reference reference;
+  double value = 0.0;  // ours (NaN when the study did not produce the quantity)
+  bool pass = false;
+};
+
 struct StudyResult {
   std::string study_name;
   std::string study_type;
@@ -33,6 +40,7 @@ struct StudyResult {
   std::vector<std::pair<std::string, double>> quantities;  // in insertion order
   std::vector<std::pair<std::string, Table>> tables;
   std::vector<Figure> figures;
+  std::vector<Check> checks;      // against the study's "validation" references
   std::vector<std::string> log;  // solver messages and notes, shown in the UI's log panel
   double wall_seconds = 0.0;
 

@@ -398,7 +398,8 @@ void EndPlot() {
   float top = g.frame.Min.y + (show_title ? font * 1.5f : font * 0.6f);
   float bottom = g.frame.Max.y - font * 1.5f - (ax.label.empty() ? 0.0f : font * 1.3f);
   std::vector<Tick> yt = ComputeTicks(st.y_min, st.y_max, ay.scale, ay.unit, std::max(10.0f, bottom - top));
-  float ylab_w = 0.0f;
+  // A common minimum width keeps the data areas of stacked panels aligned.
+  float ylab_w = ImGui::CalcTextSize("-0000").x;
   for (const Tick& t : yt)
     if (!t.label.empty()) ylab_w = std::max(ylab_w, ImGui::CalcTextSize(t.label.c_str()).x);
   float left = g.frame.Min.x + ylab_w + font * 0.8f + (ay.label.empty() ? 0.0f : font * 1.4f);

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Runs every Google Benchmark target of the native build, 5 repetitions each, and prints the
+# medians (and the ratio of each benchmark to the first of its family, the reference).
+set -euo pipefail
+NATIVE=${1:-build/native}
+mkdir -p build/bench
+for b in "$NATIVE"/bin/*_bench; do
+  [ -x "$b" ] || continue
+  name=$(basename "$b")
+  echo "=== $name"
+  "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+       --benchmark_out="build/bench/$name.json" --benchmark_out_format=json >/dev/null
+  python3 - "build/bench/$name.json" <<'PY'
+import json, sys
+data = json.load(open(sys.argv[1]))
+rows = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+by_arg = {}
+for b in rows:
+    base, _, arg = b["run_name"].partition("/")
+    by_arg.setdefault(arg, []).append((base, b["real_time"], b["time_unit"]))
+print(f"{'benchmark':45s} {'median':>12s}   ratio to first of the same size")
+for arg, items in by_arg.items():
+    ref = items[0][1]
+    for base, t, unit in items:
+        print(f"{base + '/' + arg:45s} {t:10.4f} {unit}   {t / ref:6.2f}x")
+PY
+done
