@@ -109,7 +109,9 @@ Image RenderFigure(const Figure& figure, int width, int height, const std::strin
 
 Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir) {
   OffscreenContext ctx(width, height);
-  ui::App app({assets_dir, 1.0f});
+  ui::App app({assets_dir, 1.0f, {{"OSMesa", std::to_string(OSMESA_MAJOR_VERSION) + "." +
+                                                 std::to_string(OSMESA_MINOR_VERSION) + "." +
+                                                 std::to_string(OSMESA_PATCH_VERSION)}}});
   app.SetFixedLayout(true);
   app.Setup();
   ctx.InitBackend();

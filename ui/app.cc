@@ -338,6 +338,7 @@ void App::MenuBar() {
     }
     if (ImGui::MenuItem(platform::IsBrowser() ? "Save (download)" : "Save", nullptr, false, HasProject()))
       SaveProject(false);
+    Mark("File>Save");
     if (ImGui::MenuItem("Save as...", nullptr, false, HasProject())) SaveProject(true);
     if (ImGui::MenuItem("Export figure", nullptr, false, !results_.empty()))
       show_results_ = true, Log(LogLevel::kInfo, "use the Export PNG button above a figure in the Bode or Results view");
@@ -507,6 +508,7 @@ void App::BodeView() {
   if (const Figure* f = r.FindFigure("bode")) {
     ImGui::SameLine(ImGui::GetWindowWidth() - 110 * options_.ui_scale);
     bool do_export = ImGui::SmallButton("Export PNG");
+    Mark("Bode plot>Export PNG");
     ImVec2 a = ImGui::GetCursorScreenPos();
     ImVec2 avail = ImGui::GetContentRegionAvail();
     DrawFigure(*f, avail, !fixed_layout_, &figure_states_[key]);
@@ -581,6 +583,7 @@ void App::AboutWindow() {
   if (ImGui::BeginTable("versions", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
     auto rows = EngineDependencyVersions();
     for (auto& v : platform::UiDependencyVersions()) rows.push_back(v);
+    for (auto& v : options_.runner_versions) rows.push_back(v);
     for (const auto& [k, v] : rows) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();

@@ -61,6 +61,7 @@ class App {
   struct Options {
     std::string assets_dir = "assets";  // holds fonts/ and examples/
     float ui_scale = 1.0f;              // HiDPI factor: fonts and sizes are scaled by it
+    std::vector<std::pair<std::string, std::string>> runner_versions;  // e.g. GLFW, for About
   };
 
   explicit App(Options options);

@@ -44,11 +44,10 @@ int main(int argc, char** argv) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
-  ew::ui::App app({assets, sx});
+  ew::ui::App app({assets, sx, {{"GLFW", glfwGetVersionString()}}});
   app.Setup();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
-  app.Log(ew::ui::LogLevel::kInfo, std::string("GLFW ") + glfwGetVersionString());
   if (!open_file.empty()) app.OpenProjectFile(open_file);
   else {
     auto examples = app.ExampleFiles();

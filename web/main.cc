@@ -98,7 +98,8 @@ int main() {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
-  static ew::ui::App app({"/assets", (float)emscripten_get_device_pixel_ratio()});
+  static ew::ui::App app({"/assets", (float)emscripten_get_device_pixel_ratio(),
+                          {{"GLFW", std::string("emscripten's GLFW ") + glfwGetVersionString()}}});
   g_app = &app;
   app.Setup();
   ImGui_ImplGlfw_InitForOpenGL(g_window, true);

@@ -153,24 +153,23 @@ void AddDashedPolyline(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col
   }
   const float on = style == LineStyle::kDashed ? 7.0f * std::max(1.0f, w * 0.6f) : 1.5f * w;
   const float off = style == LineStyle::kDashed ? 4.0f * std::max(1.0f, w * 0.6f) : 2.5f * w;
-  float phase = 0.0f;  // distance travelled within the current on+off period
+  const float period = on + off;
+  // Dashes are laid out along the arc length s of the whole polyline: dash k covers
+  // [k·period, k·period + on]. Each segment draws the parts of the dashes it overlaps.
+  double s0 = 0.0;
   for (size_t i = 1; i < pts.size(); ++i) {
-    ImVec2 a = pts[i - 1], b = pts[i];
-    float len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    float t = 0.0f;
-    while (t < len) {
-      float period_pos = std::fmod(phase, on + off);
-      bool drawing = period_pos < on;
-      float remain = drawing ? on - period_pos : on + off - period_pos;
-      float step = std::min(remain, len - t);
-      if (drawing) {
-        ImVec2 p0(a.x + (b.x - a.x) * t / len, a.y + (b.y - a.y) * t / len);
-        ImVec2 p1(a.x + (b.x - a.x) * (t + step) / len, a.y + (b.y - a.y) * (t + step) / len);
-        dl->AddLine(p0, p1, col, w);
-      }
-      t += step;
-      phase += step;
+    const ImVec2 a = pts[i - 1], b = pts[i];
+    const double len = std::sqrt((double)(b.x - a.x) * (b.x - a.x) + (double)(b.y - a.y) * (b.y - a.y));
+    if (!(len > 0.0) || !std::isfinite(len)) continue;
+    const double s1 = s0 + len;
+    for (double k = std::floor(s0 / period); k * period < s1; k += 1.0) {
+      double d0 = std::max(s0, k * period), d1 = std::min(s1, k * period + on);
+      if (d1 <= d0) continue;
+      float t0 = (float)((d0 - s0) / len), t1 = (float)((d1 - s0) / len);
+      dl->AddLine(ImVec2(a.x + (b.x - a.x) * t0, a.y + (b.y - a.y) * t0),
+                  ImVec2(a.x + (b.x - a.x) * t1, a.y + (b.y - a.y) * t1), col, w);
     }
+    s0 = s1;
   }
 }
 
@@ -387,11 +386,19 @@ void EndPlot() {
     FitRange(ex, ax.scale, !lines_only_x, st.x_min, st.x_max);
     FitRange(ey, ay.scale, true, st.y_min, st.y_max);
     st.fitted = true;
-    if (g.link_x && (g.fit || std::isnan(g.link_x[0]))) { g.link_x[0] = st.x_min; g.link_x[1] = st.x_max; }
   }
   if (g.x_limits_set && (g.x_limits_always || need_fit)) { st.x_min = g.set_x[0]; st.x_max = g.set_x[1]; }
   if (g.y_limits_set && (g.y_limits_always || need_fit)) { st.y_min = g.set_y[0]; st.y_max = g.set_y[1]; }
-  if (g.link_x && std::isfinite(g.link_x[0])) { st.x_min = g.link_x[0]; st.x_max = g.link_x[1]; }
+  if (g.link_x) {
+    // A fit (or explicit limits) of this plot defines the shared range; otherwise follow it.
+    if ((need_fit && (g.fit || std::isnan(g.link_x[0]))) || g.x_limits_always) {
+      g.link_x[0] = st.x_min;
+      g.link_x[1] = st.x_max;
+    } else if (std::isfinite(g.link_x[0])) {
+      st.x_min = g.link_x[0];
+      st.x_max = g.link_x[1];
+    }
+  }
 
   // ---- layout: title, tick labels, axis labels ----
   const bool show_title = !(g.flags & kPlotFlags_NoTitle) && !g.title.empty();
