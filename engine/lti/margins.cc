@@ -1,0 +1,102 @@
+#include "lti/margins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "core/input_error.h"
+#include "lti/frequency_response.h"
+
+namespace ew::lti {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Bisection in log ω for a sign change of f on [a, b] (f(a)·f(b) < 0).
+double Bisect(const std::function<double(double)>& f, double a, double b) {
+  double fa = f(a);
+  double la = std::log(a), lb = std::log(b);
+  for (int it = 0; it < 200 && (lb - la) > 1e-13; ++it) {
+    const double lm = 0.5 * (la + lb);
+    const double fm = f(std::exp(lm));
+    if (fm == 0.0) return std::exp(lm);
+    if ((fm < 0) == (fa < 0)) { la = lm; fa = fm; }
+    else lb = lm;
+  }
+  return std::exp(0.5 * (la + lb));
+}
+}  // namespace
+
+std::string MarginsOptions::Check() const {
+  if (!(w_min >= 0)) return "w_min: expected a number >= 0, got " + std::to_string(w_min);
+  if (!(w_max >= 0)) return "w_max: expected a number >= 0, got " + std::to_string(w_max);
+  if (w_min > 0 && w_max > 0 && !(w_max > w_min))
+    return "w_max: expected a number > w_min, got " + std::to_string(w_max);
+  if (grid_points < 10) return "grid_points: expected at least 10, got " + std::to_string(grid_points);
+  return "";
+}
+
+MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
+  loop.Validate("loop");
+  if (loop.inputs() != 1 || loop.outputs() != 1)
+    throw InputError("loop", "a SISO loop transfer",
+                     "a " + std::to_string(loop.outputs()) + "x" + std::to_string(loop.inputs()) +
+                         " model");
+  if (std::string e = opt.Check(); !e.empty())
+    throw InputError("options." + e.substr(0, e.find(':')), e.substr(e.find(':') + 2));
+  auto [lo0, hi0] = DefaultFrequencyRange(loop);
+  const double lo = opt.w_min > 0 ? opt.w_min : lo0 * 1e-2;
+  const double hi = opt.w_max > 0 ? opt.w_max : hi0 * 1e2;
+  FrequencyResponseEvaluator eval(loop);
+  auto L = [&](double w) { return eval.Evaluate(w)(0, 0); };
+  auto logmag = [&](double w) { return std::log(std::abs(L(w))); };
+  auto imag = [&](double w) { return L(w).imag(); };
+
+  const std::vector<double> w = AdaptiveFrequencyGrid(loop, lo, hi, opt.grid_points);
+  std::vector<std::complex<double>> g(w.size());
+  for (size_t i = 0; i < w.size(); ++i) g[i] = L(w[i]);
+
+  MarginsResult r;
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    const double m0 = std::abs(g[i]), m1 = std::abs(g[i + 1]);
+    if (!std::isfinite(m0) || !std::isfinite(m1)) continue;
+    if ((m0 - 1.0) * (m1 - 1.0) < 0 || m1 == 1.0) {
+      const double wc = m1 == 1.0 ? w[i + 1] : Bisect(logmag, w[i], w[i + 1]);
+      const double arg_deg = std::arg(L(wc)) * 180.0 / M_PI;  // (−180°, 180°]
+      const double pm = 180.0 + arg_deg;
+      r.gain_crossovers.push_back({wc, pm, pm * M_PI / 180.0 / wc});
+    }
+    // Phase crossover: Im L changes sign while Re L < 0. A sign change of Im L through a pole
+    // (|L| → ∞ between the samples) is excluded by checking the refined point.
+    const double i0 = g[i].imag(), i1 = g[i + 1].imag();
+    if ((i0 * i1 < 0 || i1 == 0.0) && (g[i].real() < 0 || g[i + 1].real() < 0)) {
+      const double wp = i1 == 0.0 ? w[i + 1] : Bisect(imag, w[i], w[i + 1]);
+      const std::complex<double> lp = L(wp);
+      if (lp.real() < 0 && std::fabs(lp.imag()) <= 1e-6 * std::abs(lp) && std::isfinite(std::abs(lp))) {
+        const double gm = 1.0 / std::abs(lp);
+        r.phase_crossovers.push_back({wp, gm, 20.0 * std::log10(gm)});
+      }
+    }
+  }
+  r.pm_deg = kInf;
+  r.wc_gain = kInf;
+  r.gm_db = kInf;
+  r.wc_phase = kInf;
+  r.delay_margin = kInf;
+  if (!r.gain_crossovers.empty()) {
+    r.pm_deg = r.gain_crossovers.front().phase_margin_deg;
+    r.wc_gain = r.gain_crossovers.front().omega;
+    for (const auto& c : r.gain_crossovers) r.delay_margin = std::min(r.delay_margin, c.delay_margin);
+  }
+  if (!r.phase_crossovers.empty()) {
+    r.gm_db = r.phase_crossovers.front().gain_margin_db;
+    r.wc_phase = r.phase_crossovers.front().omega;
+  }
+  r.message = std::to_string(r.gain_crossovers.size()) + " gain and " +
+              std::to_string(r.phase_crossovers.size()) + " phase crossovers on [" +
+              std::to_string(lo) + ", " + std::to_string(hi) + "] rad/s";
+  return r;
+}
+
+}  // namespace ew::lti

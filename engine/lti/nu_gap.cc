@@ -1,0 +1,145 @@
+#include "lti/nu_gap.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "core/input_error.h"
+#include "lti/frequency_response.h"
+#include "lti/interconnect.h"
+
+namespace ew::lti {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A root with |Re| ≤ kAxisTol · max(1, |λ|) is taken to lie on the imaginary axis.
+constexpr double kAxisTol = 1e-9;
+
+struct Counts {
+  int rhp = 0;   // open right half plane
+  int axis = 0;  // imaginary axis
+};
+Counts Count(const Eigen::VectorXcd& roots) {
+  Counts c;
+  for (long i = 0; i < roots.size(); ++i) {
+    const double tol = kAxisTol * std::max(1.0, std::abs(roots[i]));
+    if (std::fabs(roots[i].real()) <= tol) ++c.axis;
+    else if (roots[i].real() > 0) ++c.rhp;
+  }
+  return c;
+}
+Eigen::VectorXcd Eig(const Eigen::MatrixXd& a) {
+  if (a.rows() == 0) return Eigen::VectorXcd();
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+}
+
+StateSpace ParaConjugate(const StateSpace& p) {
+  return StateSpace{-p.A.transpose(), -p.C.transpose(), p.B.transpose(), p.D.transpose()};
+}
+
+std::pair<double, double> GoldenMaxLog(const std::function<double(double)>& f, double lo,
+                                       double hi) {
+  double a = std::log(lo), b = std::log(hi);
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - r * (b - a), d = a + r * (b - a);
+  double fc = f(std::exp(c)), fd = f(std::exp(d));
+  for (int it = 0; it < 200 && (b - a) > 1e-14; ++it) {
+    if (fc > fd) { b = d; d = c; fd = fc; c = b - r * (b - a); fc = f(std::exp(c)); }
+    else { a = c; c = d; fc = fd; d = a + r * (b - a); fd = f(std::exp(d)); }
+  }
+  return fc > fd ? std::make_pair(fc, std::exp(c)) : std::make_pair(fd, std::exp(d));
+}
+}  // namespace
+
+double ChordalDistance(std::complex<double> a, std::complex<double> b) {
+  const bool ia = !std::isfinite(std::abs(a)), ib = !std::isfinite(std::abs(b));
+  if (ia && ib) return 0.0;
+  if (ia) return 1.0 / std::sqrt(1.0 + std::norm(b));
+  if (ib) return 1.0 / std::sqrt(1.0 + std::norm(a));
+  return std::min(1.0, std::abs(a - b) / std::sqrt((1.0 + std::norm(a)) * (1.0 + std::norm(b))));
+}
+
+NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
+  p1.Validate("p1");
+  p2.Validate("p2");
+  auto require_siso = [](const StateSpace& p, const char* name) {
+    if (p.inputs() != 1 || p.outputs() != 1)
+      throw InputError(name, "a SISO model",
+                       "a " + std::to_string(p.outputs()) + "x" + std::to_string(p.inputs()) +
+                           " model");
+  };
+  require_siso(p1, "p1");
+  require_siso(p2, "p2");
+  NuGapResult res;
+
+  // --- Winding-number condition (algebraic) ---
+  const StateSpace F = Parallel(StaticGain(Eigen::MatrixXd::Identity(1, 1)),
+                                Series(p1, ParaConjugate(p2)));
+  const double dF = F.D(0, 0);
+  if (std::fabs(dF) <= 1e-12) {
+    res.message = "1 + P2~P1 vanishes at infinite frequency";
+    return res;
+  }
+  const Eigen::VectorXcd zeros = Eig(F.A - F.B * F.C / dF);
+  const Eigen::VectorXcd poles_F = Eig(F.A);
+  const Counts zF = Count(zeros), pF = Count(poles_F);
+  // Axis zeros of F not cancelled by an axis pole of F: F(jω) = 0 somewhere on the axis.
+  int axis_zeros = 0;
+  {
+    std::vector<bool> used(poles_F.size(), false);
+    for (long i = 0; i < zeros.size(); ++i) {
+      const double tol = kAxisTol * std::max(1.0, std::abs(zeros[i]));
+      if (std::fabs(zeros[i].real()) > tol) continue;
+      bool cancelled = false;
+      for (long k = 0; k < poles_F.size() && !cancelled; ++k)
+        if (!used[k] && std::abs(poles_F[k] - zeros[i]) <= 1e-6 * std::max(1.0, std::abs(zeros[i]))) {
+          used[k] = true;
+          cancelled = true;
+        }
+      if (!cancelled) ++axis_zeros;
+    }
+  }
+  const Counts c1 = Count(Eig(p1.A)), c2 = Count(Eig(p2.A));
+  res.index = (zF.rhp - pF.rhp) + c1.rhp - c2.rhp - c2.axis;
+  if (axis_zeros > 0) {
+    res.message = "1 + P2~P1 vanishes on the imaginary axis";
+    return res;
+  }
+  if (res.index != 0) {
+    res.message = "winding-number condition violated (index " + std::to_string(res.index) + ")";
+    return res;
+  }
+  res.winding_condition = true;
+
+  // --- sup of the chordal distance ---
+  FrequencyResponseEvaluator e1(p1), e2(p2);
+  auto kappa = [&](double w) {
+    return ChordalDistance(e1.Evaluate(w)(0, 0), e2.Evaluate(w)(0, 0));
+  };
+  res.gap = ChordalDistance(p1.D(0, 0), p2.D(0, 0));
+  res.peak_frequency = kInf;
+  if (const double k0 = kappa(0.0); k0 > res.gap) { res.gap = k0; res.peak_frequency = 0.0; }
+  auto [lo1, hi1] = DefaultFrequencyRange(p1);
+  auto [lo2, hi2] = DefaultFrequencyRange(p2);
+  const double lo = std::min(lo1, lo2) * 1e-2, hi = std::max(hi1, hi2) * 1e2;
+  std::vector<double> w = AdaptiveFrequencyGrid(p1, lo, hi, 600);
+  for (double x : AdaptiveFrequencyGrid(p2, lo, hi, 0)) w.push_back(x);
+  std::sort(w.begin(), w.end());
+  std::vector<double> k(w.size());
+  for (size_t i = 0; i < w.size(); ++i) k[i] = kappa(w[i]);
+  for (size_t i = 0; i < w.size(); ++i) {
+    if (k[i] > res.gap) { res.gap = k[i]; res.peak_frequency = w[i]; }
+    const bool local_max = (i == 0 || k[i] >= k[i - 1]) && (i + 1 == w.size() || k[i] >= k[i + 1]);
+    if (!local_max || i == 0 || i + 1 == w.size()) continue;
+    auto [g, wm] = GoldenMaxLog(kappa, w[i - 1], w[i + 1]);
+    if (g > res.gap) { res.gap = g; res.peak_frequency = wm; }
+  }
+  res.gap = std::clamp(res.gap, 0.0, 1.0);
+  res.message = "ok";
+  return res;
+}
+
+}  // namespace ew::lti
