@@ -85,7 +85,7 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
   }
   const Eigen::VectorXcd zeros = Eig(F.A - F.B * F.C / dF);
   const Eigen::VectorXcd poles_F = Eig(F.A);
-  const Counts zF = Count(zeros), pF = Count(poles_F);
+  const Counts zF = Count(zeros);
   // Axis zeros of F not cancelled by an axis pole of F: F(jω) = 0 somewhere on the axis.
   int axis_zeros = 0;
   {
@@ -102,8 +102,12 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
       if (!cancelled) ++axis_zeros;
     }
   }
-  const Counts c1 = Count(Eig(p1.A)), c2 = Count(Eig(p2.A));
-  res.index = (zF.rhp - pF.rhp) + c1.rhp - c2.rhp - c2.axis;
+  // Poles of F are eig(A1) ∪ eig(−A2ᵀ) (F is block triangular), so P(F) = η(P1) + (n2 − η(P2) −
+  // η0(P2)) and the index wno F + η(P1) − η(P2) − η0(P2) = Z(F) − P(F) + η(P1) − η(P2) − η0(P2)
+  // reduces to Z(F) − n2: no pole of P1 or P2 has to be classified, which matters for the
+  // multiple poles at 0 of rigid-body modes (a Jordan block whose computed eigenvalues scatter
+  // by √(ε‖A‖) around 0).
+  res.index = zF.rhp - static_cast<int>(p2.states());
   if (axis_zeros > 0) {
     res.message = "1 + P2~P1 vanishes on the imaginary axis";
     return res;
