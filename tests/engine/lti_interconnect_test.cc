@@ -1,0 +1,142 @@
+// Series, parallel, feedback against hand-computed frequency responses; transmission zeros.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include "core/input_error.h"
+#include "lti/frequency_response.h"
+#include "lti/interconnect.h"
+#include "lti/loop.h"
+#include "lti/tunable.h"
+#include "lti/two_mass_plant.h"
+
+namespace ew::lti {
+namespace {
+using cd = std::complex<double>;
+
+// G1 = 2/(s + 3) with D = 0.5, i.e. (0.5 s + 3.5)/(s + 3).
+StateSpace G1() {
+  return StateSpace{Eigen::MatrixXd::Constant(1, 1, -3), Eigen::MatrixXd::Constant(1, 1, 1),
+                    Eigen::MatrixXd::Constant(1, 1, 2), Eigen::MatrixXd::Constant(1, 1, 0.5)};
+}
+cd G1f(cd s) { return 2.0 / (s + 3.0) + 0.5; }
+// G2 = (s + 1)/(s² + 0.4 s + 4)
+StateSpace G2() {
+  return StateSpace{(Eigen::MatrixXd(2, 2) << 0, 1, -4, -0.4).finished(),
+                    (Eigen::MatrixXd(2, 1) << 0, 1).finished(),
+                    (Eigen::MatrixXd(1, 2) << 1, 1).finished(), Eigen::MatrixXd::Zero(1, 1)};
+}
+cd G2f(cd s) { return (s + 1.0) / (s * s + 0.4 * s + 4.0); }
+
+cd Eval(const StateSpace& s, double w) { return FrequencyResponseEvaluator(s).Evaluate(w)(0, 0); }
+
+TEST(Interconnect, SeriesParallelFeedbackMatchHandComputedResponses) {
+  for (double w : {0.0, 0.3, 1.9, 2.0, 7.0, 300.0}) {
+    const cd s(0, w);
+    const cd g1 = G1f(s), g2 = G2f(s);
+    auto near = [&](cd got, cd want, const char* what) {
+      EXPECT_NEAR(std::abs(got - want), 0.0, 1e-12 * std::max(1.0, std::abs(want))) << what << " w=" << w;
+    };
+    near(Eval(Series(G1(), G2()), w), g2 * g1, "series");
+    near(Eval(Parallel(G1(), G2()), w), g1 + g2, "parallel");
+    near(Eval(Feedback(G2(), G1()), w), g2 / (1.0 + g2 * g1), "feedback(G2, G1)");
+    near(Eval(Feedback(G1(), G2()), w), g1 / (1.0 + g1 * g2), "feedback(G1, G2) with D");
+    near(Eval(Feedback(G1()), w), g1 / (1.0 + g1), "unity feedback");
+  }
+}
+
+TEST(Interconnect, MimoFeedbackMatchesMatrixFormula) {
+  // G: 2 outputs, 2 inputs (random, with D); H: static 2x2 gain. (I + G H)⁻¹ G.
+  std::srand(3);
+  StateSpace g{Eigen::MatrixXd::Random(4, 4) - 3 * Eigen::MatrixXd::Identity(4, 4),
+               Eigen::MatrixXd::Random(4, 2), Eigen::MatrixXd::Random(2, 4), Eigen::MatrixXd::Random(2, 2) * 0.3};
+  Eigen::MatrixXd K = Eigen::MatrixXd::Random(2, 2);
+  StateSpace cl = Feedback(g, StaticGain(K));
+  FrequencyResponseEvaluator eg(g), ec(cl);
+  for (double w : {0.0, 0.5, 4.0}) {
+    Eigen::MatrixXcd G = eg.Evaluate(w);
+    Eigen::MatrixXcd want = (Eigen::MatrixXcd::Identity(2, 2) + G * K.cast<cd>()).inverse() * G;
+    EXPECT_LT((ec.Evaluate(w) - want).norm(), 1e-12 * want.norm()) << w;
+  }
+}
+
+TEST(Interconnect, TransmissionZerosOfKnownModels) {
+  // G2 has one finite zero at −1; G1 = (0.5 s + 3.5)/(s + 3) has a zero at −7.
+  Eigen::VectorXcd z2 = TransmissionZeros(G2());
+  ASSERT_EQ(z2.size(), 1);
+  EXPECT_NEAR(std::abs(z2[0] - cd(-1, 0)), 0.0, 1e-12);
+  Eigen::VectorXcd z1 = TransmissionZeros(G1());
+  ASSERT_EQ(z1.size(), 1);
+  EXPECT_NEAR(std::abs(z1[0] - cd(-7, 0)), 0.0, 1e-12);
+  // 2-mass plant: eq. (2-11) has one zero at −k/c = −ω2/(2ζ).
+  const double m = 0.8944, zeta = 0.02, w2 = std::sqrt(2 * TwoMassStiffness(m) / m);
+  Eigen::VectorXcd zm = TransmissionZeros(TwoMassPlant(m, zeta));
+  ASSERT_EQ(zm.size(), 1);
+  EXPECT_NEAR(zm[0].real() / (-w2 / (2 * zeta)), 1.0, 1e-9);
+  // Controller of eq. (2-1): zero at −ωc/3.
+  Eigen::VectorXcd zc = TransmissionZeros(LeadRollOffController(2.0, 9.0).ToStateSpace());
+  ASSERT_EQ(zc.size(), 1);
+  EXPECT_NEAR(zc[0].real(), -3.0, 1e-12);
+}
+
+TEST(Interconnect, OneDofLoopOfFigure5_1) {
+  StateSpace G = G2();
+  LeadRollOffController C(1.5, 2.0);
+  OneDofLoop lp = MakeOneDofLoop(G, C.ToStateSpace());
+  for (double w : {0.0, 1.0, 2.0, 10.0}) {
+    const cd g = G2f(cd(0, w)), c = C.Response(w), L = g * c;
+    EXPECT_NEAR(std::abs(Eval(lp.L, w) - L), 0.0, 1e-12 * std::abs(L));
+    EXPECT_NEAR(std::abs(Eval(lp.S, w) - 1.0 / (1.0 + L)), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(Eval(lp.T, w) - L / (1.0 + L)), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(Eval(lp.SG, w) - g / (1.0 + L)), 0.0, 1e-12);
+  }
+  EXPECT_EQ(lp.closed_loop_poles.size(), 4);
+  // Stability from the closed-loop A. Pure P control of the non-collocated 2-mass plant (sensor
+  // on the far mass) has no phase lead at the rigid-body crossover: not asymptotically stable.
+  EXPECT_TRUE(lp.closed_loop_stable);
+  OneDofLoop bad = MakeOneDofLoop(TwoMassPlant(0.8944), StaticGain(Eigen::MatrixXd::Constant(1, 1, 10.0)));
+  EXPECT_FALSE(bad.closed_loop_stable);
+}
+
+TEST(Interconnect, BadInputNamesTheArgument) {
+  StateSpace mimo{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Ones(1, 1),
+                  Eigen::MatrixXd::Zero(1, 2)};
+  try {
+    Series(G1(), mimo);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "second: expected a model with 1 inputs (the outputs of first), got 2 inputs");
+  }
+  try {
+    Parallel(G1(), mimo);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "g2");
+  }
+  StateSpace wrongB = G2();
+  wrongB.B = Eigen::MatrixXd::Ones(3, 1);
+  try {
+    Feedback(wrongB);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "g.B");
+  }
+  // Ill-posed loop: D_G D_H = −1.
+  StateSpace m1 = StaticGain(Eigen::MatrixXd::Constant(1, 1, -1.0));
+  EXPECT_THROW(Feedback(m1), InputError);
+  EXPECT_THROW(MakeOneDofLoop(mimo, G1()), InputError);
+  StateSpace nan = G1();
+  nan.C(0, 0) = std::nan("");
+  try {
+    Series(nan, G1());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "first.C[0][0]");
+  }
+}
+
+}  // namespace
+}  // namespace ew::lti
