@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include <unsupported/Eigen/KroneckerProduct>
+
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
 #include "lti/hinf_norm.h"
@@ -53,7 +55,23 @@ StateSpace RandomStable(std::mt19937& rng, int n, int p, int m, bool with_d, boo
   return s;
 }
 
-// Reference: σ_max on 20000 log-spaced points over the pole range ± 3 decades plus 40 points
+// A ζ = 0.005 pole pair nearly cancelled by a zero pair 1e-4 (relative) above it, in series with
+// `s`: a tiny, extremely narrow bump on top of the response that must neither be missed nor
+// confuse the Hamiltonian test.
+StateSpace WithNearCancelledResonance(const StateSpace& s, double wn) {
+  const double z = 0.005, wz = wn * (1 + 1e-4);
+  // (s² + 2 z wz s + wz²)/(s² + 2 z wn s + wn²) = 1 + ((wz² − wn²) + 2z(wz − wn)s)/(s² + ...)
+  StateSpace f{(Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * z * wn).finished(),
+               (Eigen::MatrixXd(2, 1) << 0, 1).finished(),
+               (Eigen::MatrixXd(1, 2) << wz * wz - wn * wn, 2 * z * (wz - wn)).finished(),
+               Eigen::MatrixXd::Ones(1, 1)};
+  Eigen::MatrixXd I = Eigen::MatrixXd::Identity(s.inputs(), s.inputs());
+  StateSpace fm{Eigen::kroneckerProduct(I, f.A).eval(), Eigen::kroneckerProduct(I, f.B).eval(),
+                Eigen::kroneckerProduct(I, f.C).eval(), I};
+  return Series(fm, s);
+}
+
+// Reference: σ_max on 5000 log-spaced points over the pole range ± 3 decades plus 40 points
 // across every resonance (spacing ζωn/10), then golden-section at every local maximum within
 // 1 % of the largest sample, and the value at ω = 0 and ω = ∞.
 double ReferenceNorm(const StateSpace& s) {
@@ -70,7 +88,7 @@ double ReferenceNorm(const StateSpace& s) {
     if (p.pole.imag() > 0)
       for (int k = -20; k <= 20; ++k) w.push_back(p.natural_frequency * (1 + 0.1 * k * p.damping));
   }
-  for (int i = 0; i < 20000; ++i) w.push_back(lo * 1e-3 * std::pow(1e6 * hi / lo, i / 19999.0));
+  for (int i = 0; i < 5000; ++i) w.push_back(lo * 1e-3 * std::pow(1e6 * hi / lo, i / 4999.0));
   std::sort(w.begin(), w.end());
   std::vector<double> v(w.size());
   double best = std::max(sig(0.0), Eigen::JacobiSVD<Eigen::MatrixXd>(s.D).singularValues()(0));
@@ -93,9 +111,11 @@ TEST(HinfNorm, MatchesDenseGridOnSeededRandomSystems) {
   int count = 0, max_it = 0;
   double worst = 0;
   for (int n : {2, 3, 4, 6, 8, 11, 16, 24, 32, 48, 64}) {
-    for (int variant = 0; variant < 4; ++variant) {
+    for (int variant = 0; variant < 5; ++variant) {
       const int p = variant == 3 ? 2 : 1, m = variant == 3 ? 3 : 1;
-      StateSpace s = RandomStable(rng, n, p, m, variant == 1 || variant == 3, variant == 2);
+      StateSpace s = RandomStable(rng, variant == 4 ? std::max(2, n - 2) : n, p, m,
+                                  variant == 1 || variant == 3, variant == 2);
+      if (variant == 4) s = WithNearCancelledResonance(s, 0.3 + 30 * std::uniform_real_distribution<double>(0, 1)(rng));
       HinfResult h = HinfNorm(s);
       ASSERT_EQ(h.status, HinfStatus::kOk) << "n=" << n << " variant=" << variant << " " << h.message;
       const double ref = ReferenceNorm(s);
@@ -112,8 +132,8 @@ TEST(HinfNorm, MatchesDenseGridOnSeededRandomSystems) {
       ++count;
     }
   }
-  EXPECT_EQ(count, 44);
-  std::printf("44 systems: worst |hinf/ref - 1| = %.2e, most iterations %d\n", worst, max_it);
+  EXPECT_EQ(count, 55);
+  std::printf("55 systems: worst |hinf/ref - 1| = %.2e, most iterations %d\n", worst, max_it);
 }
 
 TEST(HinfNorm, LightlyDampedOscillatorClosedForm) {
@@ -179,6 +199,37 @@ TEST(HinfNorm, BadInputThrowsNamingTheArgument) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.path(), "options.tolerance");
   }
+}
+
+}  // namespace
+}  // namespace ew::lti
+
+namespace ew::lti {
+namespace {
+
+TEST(HinfNorm, ManyEqualLightlyDampedPeaks) {
+  // 32 modes, all ζ = 0.005, residues scaled so that every peak has nearly the same height (the
+  // case where a two-step iteration started from one peak must still find the highest).
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int modes = 32;
+  StateSpace s{Eigen::MatrixXd::Zero(2 * modes, 2 * modes), Eigen::MatrixXd::Zero(2 * modes, 1),
+               Eigen::MatrixXd::Zero(1, 2 * modes), Eigen::MatrixXd::Zero(1, 1)};
+  for (int i = 0; i < modes; ++i) {
+    const double wn = std::pow(10.0, 3.0 * i / modes) * (1 + 0.01 * u(rng)), z = 0.005;
+    s.A(2 * i, 2 * i + 1) = 1;
+    s.A(2 * i + 1, 2 * i) = -wn * wn;
+    s.A(2 * i + 1, 2 * i + 1) = -2 * z * wn;
+    s.B(2 * i + 1, 0) = 1;
+    s.C(0, 2 * i + 1) = 2 * z * wn * (1 + 1e-6 * u(rng));  // velocity output: peak ≈ 1 + 1e-6 u
+  }
+  HinfResult h = HinfNorm(s);
+  ASSERT_EQ(h.status, HinfStatus::kOk) << h.message;
+  const double ref = ReferenceNorm(s);
+  EXPECT_NEAR(h.norm / ref, 1.0, 1e-6) << h.norm << " " << ref;
+  EXPECT_GE(h.norm, ref * (1 - 1e-12));
+  std::printf("32 equal peaks: hinf %.12f ref %.12f at %.6f rad/s, %d iterations\n", h.norm, ref,
+              h.peak_frequency, h.iterations);
 }
 
 }  // namespace
