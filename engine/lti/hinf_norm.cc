@@ -167,10 +167,13 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
       // Relative test: an eigenvalue on the axis has a real part of rounding size relative to
       // |λ|, or (for λ ≈ 0) relative to ‖H‖. Nearly double eigenvalues (γ close to a peak)
       // spread by about √ε, hence the loose 1e-6.
-      if (std::fabs(l.real()) > 1e-6 * (std::abs(l) + 1e-8 * hscale)) continue;
-      // Verify: γ must be (close to) a singular value of G(jω).
+      const double re = std::fabs(l.real()), size = std::abs(l) + 1e-8 * hscale;
+      if (re > 1e-6 * size) continue;
+      // Verify: γ must be (close to) a singular value of G(jω). Eigenvalues at rounding level
+      // from the axis are kept without the check (on a steep flank of a very lightly damped
+      // resonance, rounding in ω alone can move σ by more than the check's 1 %).
       const Eigen::VectorXd sv = Sigmas(eval.Evaluate(l.imag()));
-      bool match = false;
+      bool match = re <= 1e-11 * size;
       for (long k = 0; k < sv.size(); ++k)
         if (std::fabs(sv[k] - gamma) <= 1e-2 * gamma) match = true;
       if (match) crossings.push_back(l.imag());

@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
+#include "lti/interconnect.h"
 
 namespace ew::lti {
 
@@ -58,14 +59,36 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
   for (size_t i = 0; i < w.size(); ++i) g[i] = L(w[i]);
 
   MarginsResult r;
+  auto add_gain_crossover = [&](double wc) {
+    const double arg_deg = std::arg(L(wc)) * 180.0 / M_PI;  // (−180°, 180°]
+    const double pm = 180.0 + arg_deg;
+    r.gain_crossovers.push_back({wc, pm, pm * M_PI / 180.0 / wc});
+  };
   for (size_t i = 0; i + 1 < w.size(); ++i) {
     const double m0 = std::abs(g[i]), m1 = std::abs(g[i + 1]);
     if (!std::isfinite(m0) || !std::isfinite(m1)) continue;
     if ((m0 - 1.0) * (m1 - 1.0) < 0 || m1 == 1.0) {
-      const double wc = m1 == 1.0 ? w[i + 1] : Bisect(logmag, w[i], w[i + 1]);
-      const double arg_deg = std::arg(L(wc)) * 180.0 / M_PI;  // (−180°, 180°]
-      const double pm = 180.0 + arg_deg;
-      r.gain_crossovers.push_back({wc, pm, pm * M_PI / 180.0 / wc});
+      add_gain_crossover(m1 == 1.0 ? w[i + 1] : Bisect(logmag, w[i], w[i + 1]));
+    } else if (i > 0 && std::isfinite(std::abs(g[i - 1]))) {
+      // Local extremum of |L| at sample i on the same side of 1 as its neighbours: refine it;
+      // if the refined extremum lies across 1, there are two crossings in (w[i−1], w[i+1]).
+      const double mp = std::abs(g[i - 1]);
+      const bool is_max = m0 >= mp && m0 >= m1 && m0 < 1.0;
+      const bool is_min = m0 <= mp && m0 <= m1 && m0 > 1.0;
+      if (is_max || is_min) {
+        const double sg = is_max ? 1.0 : -1.0;
+        double a = std::log(w[i - 1]), b = std::log(w[i + 1]);
+        const double rr = (std::sqrt(5.0) - 1.0) / 2.0;
+        for (int it = 0; it < 100 && b - a > 1e-13; ++it) {
+          const double c = b - rr * (b - a), d = a + rr * (b - a);
+          if (sg * logmag(std::exp(c)) > sg * logmag(std::exp(d))) b = d; else a = c;
+        }
+        const double we = std::exp(0.5 * (a + b));
+        if (sg * logmag(we) > 0) {
+          add_gain_crossover(Bisect(logmag, w[i - 1], we));
+          add_gain_crossover(Bisect(logmag, we, w[i + 1]));
+        }
+      }
     }
     // Phase crossover: Im L changes sign while Re L < 0. A sign change of Im L through a pole
     // (|L| → ∞ between the samples) is excluded by checking the refined point.
@@ -78,6 +101,14 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
         r.phase_crossovers.push_back({wp, gm, 20.0 * std::log10(gm)});
       }
     }
+  }
+  std::sort(r.gain_crossovers.begin(), r.gain_crossovers.end(),
+            [](const GainCrossover& a, const GainCrossover& b) { return a.omega < b.omega; });
+  {
+    const Eigen::VectorXcd p = Poles(Feedback(loop));
+    r.closed_loop_stable = true;
+    for (long i = 0; i < p.size(); ++i)
+      if (!(p[i].real() < -1e-12 * std::max(1.0, std::abs(p[i])))) r.closed_loop_stable = false;
   }
   r.pm_deg = kInf;
   r.wc_gain = kInf;

@@ -32,6 +32,9 @@ struct MarginsResult {
   double wc_phase = 0.0;  // rad/s, frequency of the headline GM
   /// Smallest delay margin over all gain crossovers (s); +inf without crossover.
   double delay_margin = 0.0;
+  /// Poles of the unity-feedback loop L/(1 + L) all in the open left half plane (margins of an
+  /// unstable loop are not stability margins).
+  bool closed_loop_stable = false;
   std::string message;
 };
 
@@ -45,7 +48,8 @@ struct MarginsOptions {
 /// All gain and phase crossovers of a SISO loop L on [w_min, w_max]. Crossings are bracketed on
 /// an adaptive grid (AdaptiveFrequencyGrid, which resolves lightly damped resonances) and refined
 /// by bisection in log ω to 1e-13 relative: on log|L| for gain crossovers and on Im L (with
-/// Re L < 0) for phase crossovers.
+/// Re L < 0) for phase crossovers. A resonance that pokes through |L| = 1 between two grid
+/// points is caught by golden-section refinement of every local extremum of |L| on the grid.
 MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& options = {});
 
 }  // namespace ew::lti

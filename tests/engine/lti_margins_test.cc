@@ -62,6 +62,25 @@ TEST(Margins, NoCrossoverGivesInfinity) {
   EXPECT_TRUE(std::isinf(m.pm_deg) && std::isinf(m.gm_db) && std::isinf(m.delay_margin));
 }
 
+TEST(Margins, ResonancePokingThroughBetweenGridPointsIsFound) {
+  // K ωn²/(s² + 2ζωn s + ωn²) scaled so that the peak exceeds 1 by 5e-6 only: at ω = ωn (a grid
+  // point of the adaptive grid) |L| = 1 + 5e-6 − ζ²/2 < 1, so only the extremum refinement sees
+  // the two crossings.
+  const double wn = 42.7, z = 0.005, K = 2 * z * std::sqrt(1 - z * z) * (1 + 5e-6);
+  StateSpace l{(Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * z * wn).finished(),
+               (Eigen::MatrixXd(2, 1) << 0, K * wn * wn).finished(),
+               (Eigen::MatrixXd(1, 2) << 1, 0).finished(), Eigen::MatrixXd::Zero(1, 1)};
+  MarginsResult m = AllMargins(l);
+  ASSERT_EQ(m.gain_crossovers.size(), 2u) << m.message;
+  const double wpeak = wn * std::sqrt(1 - 2 * z * z);
+  EXPECT_LT(m.gain_crossovers[0].omega, wpeak);
+  EXPECT_GT(m.gain_crossovers[1].omega, wpeak);
+  for (const auto& c : m.gain_crossovers) {
+    const std::complex<double> s(0, c.omega);
+    EXPECT_NEAR(std::abs(K * wn * wn / (s * s + 2 * z * wn * s + wn * wn)), 1.0, 1e-12);
+  }
+}
+
 TEST(Margins, BadInput) {
   MarginsOptions o;
   o.grid_points = 3;

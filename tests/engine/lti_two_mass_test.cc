@@ -46,6 +46,7 @@ TEST(TwoMass, TableColumnTrueModelMargins) {
   MarginsResult mg = AllMargins(t.loop.L);
   // FINDINGS.md: three gain crossovers (rigid-body crossover near 8 rad/s, two at the resonance).
   EXPECT_EQ(mg.gain_crossovers.size(), 3u) << mg.message;
+  EXPECT_TRUE(mg.closed_loop_stable);
   EXPECT_NEAR(mg.pm_deg, 42.9, 0.3);
   EXPECT_NEAR(mg.gm_db, 10.8, 0.2);
   EXPECT_EQ(mg.phase_crossovers.size(), 1u);
