@@ -134,10 +134,15 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
   std::sort(w.begin(), w.end());
   std::vector<double> k(w.size());
   for (size_t i = 0; i < w.size(); ++i) k[i] = kappa(w[i]);
-  for (size_t i = 0; i < w.size(); ++i) {
+  for (size_t i = 0; i < w.size(); ++i)
     if (k[i] > res.gap) { res.gap = k[i]; res.peak_frequency = w[i]; }
-    const bool local_max = (i == 0 || k[i] >= k[i - 1]) && (i + 1 == w.size() || k[i] >= k[i + 1]);
-    if (!local_max || i == 0 || i + 1 == w.size()) continue;
+  // Refine every strict local maximum within 10 % of the largest sample. The adaptive grid
+  // samples every resonance of both models at a spacing of ζωn/4, so the highest peak has a
+  // sample within that margin (checked against dense grids in nu_gap_test).
+  const double sampled_max = res.gap;
+  for (size_t i = 1; i + 1 < w.size(); ++i) {
+    const bool local_max = k[i] > k[i - 1] && k[i] >= k[i + 1] && k[i] >= 0.9 * sampled_max;
+    if (!local_max) continue;
     auto [g, wm] = GoldenMaxLog(kappa, w[i - 1], w[i + 1]);
     if (g > res.gap) { res.gap = g; res.peak_frequency = wm; }
   }
