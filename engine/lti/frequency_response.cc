@@ -28,23 +28,31 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
   Eigen::MatrixXcd G = D_.cast<C>();
   if (n == 0) return G;
   // Solve (jωI − H) X = Bt by Gaussian elimination with partial pivoting restricted to the one
-  // subdiagonal of the Hessenberg form.
+  // subdiagonal of the Hessenberg form. R carries, entry by entry, the sum of the magnitudes that
+  // were combined into M (|ω| + |h_kk| on the diagonal, |h_ij| elsewhere, plus |l|·R of the pivot
+  // row at each update), so that a pivot can be recognized as pure rounding noise: then jω is
+  // (numerically) a pole. A test against max|M| instead would flag lightly damped poles of
+  // high-frequency modes (ζ = 1e-6 at 1e4 rad/s has a true pivot of 2e-6 next to entries of 1e8).
   Eigen::MatrixXcd M = (-H_).cast<C>();
   M.diagonal().array() += C(0.0, omega);
+  Eigen::MatrixXd R = H_.cwiseAbs();
+  R.diagonal().array() += std::fabs(omega);
   Eigen::MatrixXcd X = Bt_.cast<C>();
   for (long k = 0; k + 1 < n; ++k) {
     if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
       M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
+      R.row(k).segment(k, n - k).swap(R.row(k + 1).segment(k, n - k));
       X.row(k).swap(X.row(k + 1));
     }
     if (M(k, k) == C(0.0)) continue;  // column already zero below the diagonal or singular
     C l = M(k + 1, k) / M(k, k);
     M.row(k + 1).segment(k, n - k) -= l * M.row(k).segment(k, n - k);
+    R.row(k + 1).segment(k, n - k) += std::abs(l) * R.row(k).segment(k, n - k);
     X.row(k + 1) -= l * X.row(k);
   }
-  const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   for (long k = n - 1; k >= 0; --k) {
-    if (std::abs(M(k, k)) <= 1e3 * std::numeric_limits<double>::epsilon() * scale) {
+    if (std::abs(M(k, k)) <= 16.0 * eps * R(k, k) + std::numeric_limits<double>::min()) {
       // jω is a pole: the response is unbounded.
       const double inf = std::numeric_limits<double>::infinity();
       return Eigen::MatrixXcd::Constant(G.rows(), G.cols(), C(inf, 0.0));

@@ -124,9 +124,11 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
   // log grid over the range of the poles.
   double lb = SigmaMaxOf(sys.D.cast<std::complex<double>>());
   double w_peak = kInf;
+  double singular_at = -1.0;  // a frequency where G(jω) evaluated as infinite (stable model!)
   auto consider = [&](double w) {
     if (!(w >= 0) || !std::isfinite(w)) return;
     double g = sigma(w);
+    if (!std::isfinite(g)) { singular_at = w; return; }
     if (g > lb) { lb = g; w_peak = w; }
   };
   consider(0.0);
@@ -210,6 +212,12 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
     // Hamiltonian test, so the bracket contains the peak.
     auto [g, w] = GoldenMax(sigma, lo, hi);
     if (g > lb) { lb = g; w_peak = w; }
+  }
+  if (singular_at >= 0 && res.status == HinfStatus::kOk) {
+    // A pole so close to the axis that jωI − A is singular to working precision.
+    res.status = HinfStatus::kNotConverged;
+    res.message = "frequency response numerically infinite at " + std::to_string(singular_at) +
+                  " rad/s; norm is a lower bound";
   }
   res.norm = lb;
   res.peak_frequency = w_peak;

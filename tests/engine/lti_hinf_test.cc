@@ -234,3 +234,41 @@ TEST(HinfNorm, ManyEqualLightlyDampedPeaks) {
 
 }  // namespace
 }  // namespace ew::lti
+
+namespace ew::lti {
+namespace {
+
+TEST(HinfNorm, ExtremeLightDampingAcrossScales) {
+  // Closed form 1/(2ζ√(1−ζ²)) from ζ = 1e-3 down to 1e-8 and ωn from 1e-3 to 1e4 rad/s. At
+  // ζ = 1e-6, ωn = 1e4 the pivot of jωI − A is 2e-6 beside entries of 1e8: the evaluator must
+  // not mistake it for a pole (it did with a max|M|-relative test).
+  for (double z : {1e-3, 1e-4, 1e-6, 1e-8}) {
+    for (double wn : {1e-3, 1.0, 1e4}) {
+      StateSpace s{(Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * z * wn).finished(),
+                   (Eigen::MatrixXd(2, 1) << 0, wn * wn).finished(),
+                   (Eigen::MatrixXd(1, 2) << 1, 0).finished(), Eigen::MatrixXd::Zero(1, 1)};
+      HinfResult h = HinfNorm(s);
+      ASSERT_EQ(h.status, HinfStatus::kOk) << z << " " << wn << " " << h.message;
+      EXPECT_NEAR(h.norm * 2 * z * std::sqrt(1 - z * z), 1.0, 1e-9) << z << " " << wn;
+      EXPECT_TRUE(std::isfinite(std::abs(FrequencyResponseEvaluator(s).Evaluate(wn)(0, 0))));
+    }
+  }
+}
+
+TEST(HinfNorm, TwoNearlyEqualPeaksSixDecadesApart) {
+  // 100·(peak of ζ = 0.005 at 0.01 rad/s) vs the same at 1000 rad/s scaled by (1 + 1e-7): the
+  // answer must match the dense reference whichever peak wins.
+  auto osc = [](double wn, double k) {
+    const double z = 0.005;
+    return StateSpace{(Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * z * wn).finished(),
+                      (Eigen::MatrixXd(2, 1) << 0, k * wn * wn).finished(),
+                      (Eigen::MatrixXd(1, 2) << 1, 0).finished(), Eigen::MatrixXd::Zero(1, 1)};
+  };
+  StateSpace s = Parallel(osc(1e-2, 1.0), osc(1e3, 1.0 + 1e-7));
+  HinfResult h = HinfNorm(s);
+  ASSERT_EQ(h.status, HinfStatus::kOk);
+  EXPECT_NEAR(h.norm / ReferenceNorm(s), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace ew::lti
