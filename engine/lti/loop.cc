@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "lti/frequency_response.h"
 #include "lti/interconnect.h"
 
 namespace ew::lti {
@@ -27,6 +28,43 @@ OneDofLoop MakeOneDofLoop(const StateSpace& G, const StateSpace& C) {
     if (!(lp.closed_loop_poles[i].real() < -1e-12 * std::max(1.0, std::abs(lp.closed_loop_poles[i]))))
       lp.closed_loop_stable = false;
   return lp;
+}
+
+LoopAnalysis AnalyzeLoop(const StateSpace& G, const TunableBlock& C, const TunableBlock& Wp) {
+  LoopAnalysis a;
+  a.loop = MakeOneDofLoop(G, C.ToStateSpace());
+  a.margins = AllMargins(a.loop.L);
+  const StateSpace W = Wp.ToStateSpace();
+  W.Validate("Wp");
+  if (W.inputs() != 1 || W.outputs() != 1) throw InputError("Wp", "a SISO weight", "a MIMO model");
+  a.wps = HinfNorm(Series(a.loop.S, W));
+  if (!a.loop.closed_loop_stable || a.wps.status != HinfStatus::kOk) return a;
+  for (const auto& n : C.ParameterNames()) a.gradient_names.push_back(n);
+  for (const auto& n : Wp.ParameterNames()) a.gradient_names.push_back(n);
+  using cd = std::complex<double>;
+  const double w = a.wps.peak_frequency;
+  cd g, s, wp;
+  std::vector<cd> dc, dw;
+  if (std::isinf(w)) {
+    // Peak at ω → ∞: S → 1/(1 + D_L); use a large frequency for the derivatives.
+    const double big = 1e12;
+    g = FrequencyResponseEvaluator(G).Evaluate(big)(0, 0);
+    s = 1.0 / (1.0 + g * C.Response(big));
+    wp = Wp.Response(big);
+    dc = C.ResponseGradient(big);
+    dw = Wp.ResponseGradient(big);
+  } else {
+    g = FrequencyResponseEvaluator(G).Evaluate(w)(0, 0);
+    s = 1.0 / (1.0 + g * C.Response(w));
+    wp = Wp.Response(w);
+    dc = C.ResponseGradient(w);
+    dw = Wp.ResponseGradient(w);
+  }
+  const cd f = wp * s;
+  const double af = std::abs(f);
+  for (const cd& d : dc) a.gradient.push_back(std::real(std::conj(f) * (-wp * s * s * g * d)) / af);
+  for (const cd& d : dw) a.gradient.push_back(std::real(std::conj(f) * (d * s)) / af);
+  return a;
 }
 
 }  // namespace ew::lti

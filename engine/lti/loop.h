@@ -4,7 +4,13 @@
 
 #include <Eigen/Dense>
 
+#include <string>
+#include <vector>
+
+#include "lti/hinf_norm.h"
+#include "lti/margins.h"
 #include "lti/state_space.h"
+#include "lti/tunable.h"
 
 namespace ew::lti {
 
@@ -21,5 +27,22 @@ struct OneDofLoop {
 
 /// Builds the loop of figure 5-1. Throws ew::InputError unless G and C are SISO and valid.
 OneDofLoop MakeOneDofLoop(const StateSpace& G, const StateSpace& C);
+
+/// The quantities of the `loop_analysis` study (issue 4) for plant G, tunable controller C and
+/// performance weight Wp: margins of L = GC, Ms, ‖Wp S‖∞ (thesis A eq. (2-6)) with its gradient.
+struct LoopAnalysis {
+  OneDofLoop loop;
+  MarginsResult margins;  // pm_deg, gm_db, wc_gain, wc_phase, ms, closed_loop_stable, ...
+  HinfResult wps;         // ‖Wp S‖∞ and its peak frequency
+  /// d‖Wp S‖∞ / d(parameter), parameters ordered as C.ParameterNames() then Wp.ParameterNames()
+  /// (names in `gradient_names`). By Danskin's theorem, at the peak frequency ω*:
+  ///   d|Wp S| = Re(conj(Wp S) · (dWp · S − Wp S² G dC)) / |Wp S|,
+  /// valid when the peak is attained at a single frequency (otherwise a subgradient). Empty if
+  /// the closed loop is unstable or the norm did not converge.
+  std::vector<double> gradient;
+  std::vector<std::string> gradient_names;
+};
+
+LoopAnalysis AnalyzeLoop(const StateSpace& G, const TunableBlock& C, const TunableBlock& Wp);
 
 }  // namespace ew::lti

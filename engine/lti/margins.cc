@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
+#include "lti/hinf_norm.h"
 #include "lti/interconnect.h"
 
 namespace ew::lti {
@@ -109,6 +110,11 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
     r.closed_loop_stable = true;
     for (long i = 0; i < p.size(); ++i)
       if (!(p[i].real() < -1e-12 * std::max(1.0, std::abs(p[i])))) r.closed_loop_stable = false;
+  }
+  {
+    const HinfResult ms = HinfNorm(Feedback(StaticGain(Eigen::MatrixXd::Ones(1, 1)), loop));
+    r.ms = ms.norm;
+    r.ms_frequency = ms.peak_frequency;
   }
   r.pm_deg = kInf;
   r.wc_gain = kInf;

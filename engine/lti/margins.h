@@ -35,6 +35,9 @@ struct MarginsResult {
   /// Poles of the unity-feedback loop L/(1 + L) all in the open left half plane (margins of an
   /// unstable loop are not stability margins).
   bool closed_loop_stable = false;
+  /// Ms = ‖S‖∞ = ‖(1 + L)⁻¹‖∞ (thesis A eq. (5-2)) and its frequency; +inf if unstable.
+  double ms = 0.0;
+  double ms_frequency = 0.0;
   std::string message;
 };
 

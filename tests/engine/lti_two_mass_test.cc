@@ -70,6 +70,39 @@ TEST(TwoMass, TableColumnTrueModelWeightedSensitivityIsOne) {
               h.peak_frequency, h.iterations, ms.norm, ms.peak_frequency);
 }
 
+TEST(TwoMass, LoopAnalysisQuantitiesAndGradientOfWeightedSensitivity) {
+  TableColumn t;
+  LoopAnalysis a = AnalyzeLoop(t.G, t.C, t.Wp);
+  EXPECT_TRUE(a.loop.closed_loop_stable);
+  EXPECT_NEAR(a.margins.pm_deg, 42.9, 0.3);
+  EXPECT_NEAR(a.margins.gm_db, 10.8, 0.2);
+  EXPECT_NEAR(a.margins.ms, HinfNorm(t.loop.S).norm, 1e-12);
+  EXPECT_NEAR(a.wps.norm, 1.0, 0.01);
+  ASSERT_EQ(a.gradient.size(), 5u);
+  // Central differences of the H∞ norm itself (relative step 1e-6; the norm is accurate to
+  // ~1e-12, so the difference quotient is good to ~1e-6 relative).
+  auto norm_at = [&](std::vector<double> pc, std::vector<double> pw) {
+    LeadRollOffController c(pc[0], pc[1]);
+    PerformanceWeight w(pw[0], pw[1], pw[2]);
+    OneDofLoop lp = MakeOneDofLoop(t.G, c.ToStateSpace());
+    return HinfNorm(Series(lp.S, w.ToStateSpace())).norm;
+  };
+  const std::vector<double> pc = t.C.Parameters(), pw = t.Wp.Parameters();
+  for (size_t i = 0; i < 5; ++i) {
+    std::vector<double> cp = pc, cm = pc, wpp = pw, wm = pw;
+    double h;
+    if (i < 2) { h = 1e-6 * pc[i]; cp[i] += h; cm[i] -= h; }
+    // ‖Wp S‖∞ barely depends on A (d/dA ≈ −1e-5 at A = 1e-3): the norm's rounding (~1e-14)
+    // over a difference step 2h limits the quotient, so A gets a 1e-2 relative step (the
+    // dependence on A is smooth there: Aωb = 0.004 rad/s ≪ ω* = 40 rad/s) and a 2e-4 tolerance.
+    else { h = (i == 3 ? 1e-2 : 1e-6) * pw[i - 2]; wpp[i - 2] += h; wm[i - 2] -= h; }
+    const double fd = (norm_at(cp, wpp) - norm_at(cm, wm)) / (2 * h);
+    EXPECT_NEAR(a.gradient[i], fd, (i == 3 ? 2e-4 : 1e-5) * std::fabs(fd)) << a.gradient_names[i];
+    std::printf("d||WpS||/d%s = %.8g (central difference %.8g)\n", a.gradient_names[i].c_str(),
+                a.gradient[i], fd);
+  }
+}
+
 TEST(TwoMass, LiteralDampingViolatesTheWeightBound) {
   // FINDINGS.md: with ζ = 0.005 read literally, the thesis controller violates ‖Wp S‖∞ < 1.
   StateSpace G = TwoMassPlant(0.8944, 0.005);
