@@ -135,4 +135,52 @@ Eigen::VectorXcd TransmissionZeros(const StateSpace& sys) {
   return Eigen::Map<Eigen::VectorXcd>(z.data(), (long)z.size());
 }
 
+namespace {
+// Controllable part of (A, B, C) by the staircase algorithm: orthogonal T with
+// T A Tᵀ = [Ac *; 0 Au], T B = [Bc; 0]; returns (Ac, Bc, C Tᵀ restricted).
+StateSpace ControllablePart(const StateSpace& s, double abs_tol) {
+  const long n = s.states();
+  Eigen::MatrixXd A = s.A, B = s.B, C = s.C;
+  long k = 0;                  // states identified as controllable so far
+  Eigen::MatrixXd M = B;       // the block that drives the remaining n − k states
+  long col0 = -1, cols = 0;    // where M sits in A (−1: M is B)
+  while (k < n) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
+    long r = 0;
+    for (long i = 0; i < svd.singularValues().size(); ++i)
+      if (svd.singularValues()[i] > abs_tol) ++r;
+    if (r == 0) break;
+    const Eigen::MatrixXd U = svd.matrixU();  // (n − k) x (n − k)
+    // Rotate the remaining states: x_rem ← Uᵀ x_rem.
+    A.bottomRows(n - k) = U.transpose() * A.bottomRows(n - k);
+    A.rightCols(n - k) = A.rightCols(n - k) * U;
+    B.bottomRows(n - k) = U.transpose() * B.bottomRows(n - k);
+    C.rightCols(n - k) = C.rightCols(n - k) * U;
+    // Entries of the new staircase block below rank r are rounding: set them to zero.
+    if (col0 < 0) B.bottomRows(n - k - r).setZero();
+    else A.block(k + r, col0, n - k - r, cols).setZero();
+    col0 = k;
+    cols = r;
+    k += r;
+    if (k == n) break;
+    M = A.block(k, col0, n - k, cols);
+  }
+  return StateSpace{A.topLeftCorner(k, k), B.topRows(k), C.leftCols(k), s.D};
+}
+}  // namespace
+
+StateSpace MinimalRealization(const StateSpace& sys, double tolerance) {
+  sys.Validate("sys");
+  if (!(tolerance > 0) || !(tolerance < 1))
+    throw InputError("tolerance", "a number in (0, 1)", std::to_string(tolerance));
+  if (sys.states() == 0) return sys;
+  Eigen::MatrixXd all(sys.states() + sys.outputs(), sys.states() + sys.inputs());
+  all << sys.A, sys.B, sys.C, sys.D;
+  const double abs_tol = tolerance * std::max(1.0, all.norm());
+  const StateSpace c = ControllablePart(sys, abs_tol);
+  const StateSpace dual{c.A.transpose(), c.C.transpose(), c.B.transpose(), c.D.transpose()};
+  const StateSpace o = ControllablePart(dual, abs_tol);
+  return StateSpace{o.A.transpose(), o.C.transpose(), o.B.transpose(), o.D.transpose()};
+}
+
 }  // namespace ew::lti

@@ -36,4 +36,10 @@ StateSpace Scale(const StateSpace& g, double k);
 /// appear as zeros (they are invariant zeros of the realization).
 Eigen::VectorXcd TransmissionZeros(const StateSpace& sys);
 
+/// Minimal realization: removes uncontrollable, then unobservable states by orthogonal staircase
+/// reductions (controllability/observability Hessenberg forms). A direction counts as reachable
+/// when its singular value exceeds `tolerance` · max(1, ‖[A B; C D]‖). The transfer function is
+/// unchanged; near-cancellations weaker than the tolerance are kept.
+StateSpace MinimalRealization(const StateSpace& sys, double tolerance = 1e-10);
+
 }  // namespace ew::lti

@@ -100,6 +100,23 @@ TEST(Interconnect, OneDofLoopOfFigure5_1) {
   EXPECT_FALSE(bad.closed_loop_stable);
 }
 
+TEST(Interconnect, MinimalRealizationRemovesHiddenModes) {
+  // G + G has 2·2 states but McMillan degree 2; G2 in series with (s + 3)/(s + 3) (an
+  // unobservable state) has degree 2; the 2-mass plant is minimal (degree 4).
+  StateSpace cancel{Eigen::MatrixXd::Constant(1, 1, -3), Eigen::MatrixXd::Ones(1, 1),
+                    Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 1)};
+  for (const auto& [s, degree] : {std::pair{Parallel(G2(), G2()), 2L}, std::pair{Series(cancel, G2()), 2L},
+                                  std::pair{Series(G2(), cancel), 2L}, std::pair{TwoMassPlant(0.8944), 4L},
+                                  std::pair{Series(G1(), G2()), 3L}}) {
+    StateSpace m = MinimalRealization(s);
+    EXPECT_EQ(m.states(), degree);
+    for (double w : {0.1, 2.0, 30.0}) {
+      const cd a = Eval(s, w), b = Eval(m, w);
+      EXPECT_NEAR(std::abs(a - b), 0.0, 1e-10 * std::abs(a)) << w;
+    }
+  }
+}
+
 TEST(Interconnect, BadInputNamesTheArgument) {
   StateSpace mimo{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Ones(1, 1),
                   Eigen::MatrixXd::Zero(1, 2)};
