@@ -62,28 +62,44 @@ double ChordalDistance(std::complex<double> a, std::complex<double> b) {
   return std::min(1.0, std::abs(a - b) / std::sqrt((1.0 + std::norm(a)) * (1.0 + std::norm(b))));
 }
 
+double ChordalDistance(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  if (!a.allFinite()) throw InputError("a", "a finite matrix", "a non-finite entry");
+  if (!b.allFinite()) throw InputError("b", "a finite matrix", "a non-finite entry");
+  using M = Eigen::MatrixXcd;
+  auto inv_sqrt = [](const M& h) {  // h Hermitian positive definite
+    Eigen::SelfAdjointEigenSolver<M> es(h);
+    return M(es.eigenvectors() * es.eigenvalues().cwiseInverse().cwiseSqrt().asDiagonal() *
+             es.eigenvectors().adjoint());
+  };
+  const M l = inv_sqrt(M::Identity(b.rows(), b.rows()) + b * b.adjoint());
+  const M r = inv_sqrt(M::Identity(a.cols(), a.cols()) + a.adjoint() * a);
+  const M psi = l * (a - b) * r;
+  return std::min(1.0, Eigen::JacobiSVD<M>(psi).singularValues()(0));
+}
+
 NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
   p1.Validate("p1");
   p2.Validate("p2");
-  auto require_siso = [](const StateSpace& p, const char* name) {
-    if (p.inputs() != 1 || p.outputs() != 1)
-      throw InputError(name, "a SISO model",
-                       "a " + std::to_string(p.outputs()) + "x" + std::to_string(p.inputs()) +
-                           " model");
-  };
-  require_siso(p1, "p1");
-  require_siso(p2, "p2");
+  if (p2.inputs() != p1.inputs() || p2.outputs() != p1.outputs())
+    throw InputError("p2",
+                     "a " + std::to_string(p1.outputs()) + "x" + std::to_string(p1.inputs()) +
+                         " model (the outputs x inputs of p1)",
+                     "a " + std::to_string(p2.outputs()) + "x" + std::to_string(p2.inputs()) +
+                         " model");
   NuGapResult res;
+  const long m = p1.inputs();
 
   // --- Winding-number condition (algebraic) ---
-  const StateSpace F = Parallel(StaticGain(Eigen::MatrixXd::Identity(1, 1)),
+  // det F = det D_F · det(sI − (A_F − B_F D_F⁻¹ C_F)) / det(sI − A_F) (Schur complement), so the
+  // zeros of det F are the eigenvalues of A_F − B_F D_F⁻¹ C_F, for SISO and MIMO alike.
+  const StateSpace F = Parallel(StaticGain(Eigen::MatrixXd::Identity(m, m)),
                                 Series(p1, ParaConjugate(p2)));
-  const double dF = F.D(0, 0);
-  if (std::fabs(dF) <= 1e-12) {
+  Eigen::FullPivLU<Eigen::MatrixXd> luF(F.D);
+  if (!luF.isInvertible() || luF.rcond() <= 1e-12) {
     res.message = "1 + P2~P1 vanishes at infinite frequency";
     return res;
   }
-  const Eigen::VectorXcd zeros = Eig(F.A - F.B * F.C / dF);
+  const Eigen::VectorXcd zeros = Eig(F.A - F.B * luF.solve(F.C));
   const Eigen::VectorXcd poles_F = Eig(F.A);
   const Counts zF = Count(zeros);
   // Axis zeros of F not cancelled by an axis pole of F: F(jω) = 0 somewhere on the axis.
@@ -121,9 +137,17 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
   // --- sup of the chordal distance ---
   FrequencyResponseEvaluator e1(p1), e2(p2);
   auto kappa = [&](double w) {
-    return ChordalDistance(e1.Evaluate(w)(0, 0), e2.Evaluate(w)(0, 0));
+    if (m == 1 && p1.outputs() == 1)
+      return ChordalDistance(e1.Evaluate(w)(0, 0), e2.Evaluate(w)(0, 0));
+    const Eigen::MatrixXcd g1 = e1.Evaluate(w), g2 = e2.Evaluate(w);
+    // At a pole (e.g. ω = 0 for rigid-body modes) κ is the limit of its neighbours, which the
+    // grid samples; the point itself is skipped.
+    if (!g1.allFinite() || !g2.allFinite()) return 0.0;
+    return ChordalDistance(g1, g2);
   };
-  res.gap = ChordalDistance(p1.D(0, 0), p2.D(0, 0));
+  res.gap = m == 1 && p1.outputs() == 1 ? ChordalDistance(p1.D(0, 0), p2.D(0, 0))
+                                        : ChordalDistance(p1.D.cast<std::complex<double>>(),
+                                                          p2.D.cast<std::complex<double>>());
   res.peak_frequency = kInf;
   if (const double k0 = kappa(0.0); k0 > res.gap) { res.gap = k0; res.peak_frequency = 0.0; }
   auto [lo1, hi1] = DefaultFrequencyRange(p1);

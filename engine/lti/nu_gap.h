@@ -1,6 +1,7 @@
 // Vinnicombe ν-gap metric δν(P1, P2), thesis A eq. (4-17), for SISO models.
 #pragma once
 
+#include <Eigen/Dense>
 #include <string>
 
 #include "lti/state_space.h"
@@ -17,7 +18,8 @@ struct NuGapResult {
   std::string message;
 };
 
-/// ν-gap of two SISO models (thesis A eq. (4-17)). The winding-number condition is decided
+/// ν-gap of two models with the same numbers of inputs and outputs (thesis A eq. (4-17)). The
+/// winding-number condition (with det(I + P2~P1) for MIMO) is decided
 /// algebraically, without any frequency grid: with F = 1 + P2~ P1 (P~(s) = P(−s)ᵀ, realized as
 /// (−Aᵀ, −Cᵀ, Bᵀ, Dᵀ)) and the D-contour indented to the right around imaginary-axis poles,
 /// the argument principle gives wno F = Z(F) − P(F), the open right-half-plane zeros
@@ -32,5 +34,11 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2);
 
 /// Chordal distance κ(a, b) = |a − b| / √((1 + |a|²)(1 + |b|²)); infinite arguments allowed.
 double ChordalDistance(std::complex<double> a, std::complex<double> b);
+
+/// Matrix chordal distance σ_max((I + b b*)^−½ (a − b) (I + a* a)^−½) (Vinnicombe's Ψ(a, b)).
+/// Thesis A eq. (4-17) prints (I + P1 P1*)^−½ on the right, which only fits square P; the
+/// standard (I + P1* P1)^−½ is used (identical for SISO). Throws ew::InputError for non-finite
+/// entries.
+double ChordalDistance(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b);
 
 }  // namespace ew::lti

@@ -154,14 +154,46 @@ TEST(NuGap, AlgebraicIndexAgreesWithArgumentPrincipleOnADenseGrid) {
   std::printf("winding check: %d pairs agreed, %d of them violate the condition\n", agreed, violated);
 }
 
-TEST(NuGap, RejectsMimoAndNaN) {
+// Block-diagonal 2x2 model diag(a, b).
+StateSpace Diag(const StateSpace& a, const StateSpace& b) {
+  const long na = a.states(), nb = b.states();
+  StateSpace s{Eigen::MatrixXd::Zero(na + nb, na + nb), Eigen::MatrixXd::Zero(na + nb, 2),
+               Eigen::MatrixXd::Zero(2, na + nb), Eigen::MatrixXd::Zero(2, 2)};
+  s.A.topLeftCorner(na, na) = a.A;
+  s.A.bottomRightCorner(nb, nb) = b.A;
+  s.B.block(0, 0, na, 1) = a.B;
+  s.B.block(na, 1, nb, 1) = b.B;
+  s.C.block(0, 0, 1, na) = a.C;
+  s.C.block(1, na, 1, nb) = b.C;
+  s.D(0, 0) = a.D(0, 0);
+  s.D(1, 1) = b.D(0, 0);
+  return s;
+}
+
+TEST(NuGap, MimoBlockDiagonalIsTheLargerChannelGap) {
+  // For diagonal plants Ψ is diagonal, so δν(diag(a1, b1), diag(a2, b2)) = max(δν(a1, a2),
+  // δν(b1, b2)), and the indices add.
+  StateSpace a1 = TwoMassPlant(0.8944, 0.02), a2 = TwoMassPlant(0.9, 0.02);
+  StateSpace b1 = FirstOrder(1, -1), b2 = FirstOrder(2, -1);
+  NuGapResult d = NuGap(Diag(a1, b1), Diag(a2, b2));
+  ASSERT_TRUE(d.winding_condition) << d.message;
+  EXPECT_NEAR(d.gap, std::max(NuGap(a1, a2).gap, NuGap(b1, b2).gap), 1e-9);
+  EXPECT_NEAR(NuGap(Diag(a1, b1), Diag(a1, b1)).gap, 0.0, 1e-12);
+  // One channel violating the winding condition makes the MIMO gap 1.
+  NuGapResult v = NuGap(Diag(a1, FirstOrder(0.5, -1)), Diag(a1, FirstOrder(0.5, 1)));
+  EXPECT_FALSE(v.winding_condition);
+  EXPECT_EQ(v.index, -1);
+  EXPECT_EQ(v.gap, 1.0);
+}
+
+TEST(NuGap, RejectsMismatchedShapesAndNaN) {
   StateSpace m{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Ones(1, 1),
                Eigen::MatrixXd::Zero(1, 2)};
   try {
     NuGap(FirstOrder(1, -1), m);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), "p2");
+    EXPECT_EQ(std::string(e.what()), "p2: expected a 1x1 model (the outputs x inputs of p1), got a 1x2 model");
   }
   EXPECT_THROW(NuGap(FirstOrder(std::nan(""), -1), FirstOrder(1, -1)), InputError);
 }
