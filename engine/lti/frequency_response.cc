@@ -154,4 +154,21 @@ std::pair<double, double> PeakGain(const StateSpace& sys, long out, long in,
   return {best_gain, omega[best]};
 }
 
+std::vector<Eigen::VectorXd> SingularValueResponse(const StateSpace& sys,
+                                                   const std::vector<double>& omega) {
+  FrequencyResponseEvaluator eval(sys);
+  const long k = std::min(sys.outputs(), sys.inputs());
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(omega.size());
+  for (double w : omega) {
+    const Eigen::MatrixXcd g = eval.Evaluate(w);
+    if (!g.allFinite()) {
+      out.push_back(Eigen::VectorXd::Constant(k, std::numeric_limits<double>::infinity()));
+      continue;
+    }
+    out.push_back(Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues());
+  }
+  return out;
+}
+
 }  // namespace ew::lti

@@ -48,4 +48,9 @@ BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double
 std::pair<double, double> PeakGain(const StateSpace& sys, long out, long in,
                                    const std::vector<double>& omega);
 
+/// Singular values of G(jω) (MIMO "sigma plot"), one vector per frequency, each sorted in
+/// decreasing order; +inf entries at a pole.
+std::vector<Eigen::VectorXd> SingularValueResponse(const StateSpace& sys,
+                                                   const std::vector<double>& omega);
+
 }  // namespace ew::lti

@@ -117,6 +117,28 @@ TEST(Interconnect, MinimalRealizationRemovesHiddenModes) {
   }
 }
 
+TEST(Interconnect, SingularValuesOfAParallelDiagonalModel) {
+  // diag(G1, G2) as a 2x2 model: singular values are |G1|, |G2| sorted.
+  StateSpace g1 = G1(), g2 = G2();
+  StateSpace d{Eigen::MatrixXd::Zero(3, 3), Eigen::MatrixXd::Zero(3, 2), Eigen::MatrixXd::Zero(2, 3),
+               Eigen::MatrixXd::Zero(2, 2)};
+  d.A(0, 0) = g1.A(0, 0);
+  d.A.bottomRightCorner(2, 2) = g2.A;
+  d.B(0, 0) = 1;
+  d.B.block(1, 1, 2, 1) = g2.B;
+  d.C(0, 0) = g1.C(0, 0);
+  d.C.block(1, 1, 1, 2) = g2.C;
+  d.D(0, 0) = g1.D(0, 0);
+  const std::vector<double> w = {0.0, 1.0, 2.0, 50.0};
+  auto sv = SingularValueResponse(d, w);
+  ASSERT_EQ(sv.size(), w.size());
+  for (size_t i = 0; i < w.size(); ++i) {
+    const double a = std::abs(G1f(cd(0, w[i]))), b = std::abs(G2f(cd(0, w[i])));
+    EXPECT_NEAR(sv[i][0], std::max(a, b), 1e-12);
+    EXPECT_NEAR(sv[i][1], std::min(a, b), 1e-12);
+  }
+}
+
 TEST(Interconnect, BadInputNamesTheArgument) {
   StateSpace mimo{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Ones(1, 1),
                   Eigen::MatrixXd::Zero(1, 2)};
