@@ -208,10 +208,10 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
       if (c < w_peak && c > 0) lo = std::max(lo, c);
       if (c > w_peak) hi = std::min(hi, c);
     }
-    // The grid-free bracket: any local maximum of σ_max narrower than this was caught by the
-    // Hamiltonian test, so the bracket contains the peak.
+    // After convergence the peak lies within a few √tolerance relative widths of w_peak, well
+    // inside this bracket; golden section can only raise lb (it is an attained value).
     auto [g, w] = GoldenMax(sigma, lo, hi);
-    if (g > lb) { lb = g; w_peak = w; }
+    if (g > lb && std::isfinite(g)) { lb = g; w_peak = w; }
   }
   if (singular_at >= 0 && res.status == HinfStatus::kOk) {
     // A pole so close to the axis that jωI − A is singular to working precision.
