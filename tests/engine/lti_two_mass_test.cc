@@ -3,6 +3,7 @@
 // (ωb = 4.1530, A = 0.001, M = 2). Flexible-mode damping 0.02 (FINDINGS.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -101,6 +102,28 @@ TEST(TwoMass, LoopAnalysisQuantitiesAndGradientOfWeightedSensitivity) {
     std::printf("d||WpS||/d%s = %.8g (central difference %.8g)\n", a.gradient_names[i].c_str(),
                 a.gradient[i], fd);
   }
+}
+
+TEST(TwoMass, TableBandwidthIsTheLargestFeasibleNearTheThesisController) {
+  // Table 5-1 says ωb* = 4.1530 is the largest bandwidth for which some (Kp, ωc) gives
+  // ‖Wp S‖∞ < 1. Locally (Kp, ωc within ±2 % of the thesis values, 21 x 21 grid): feasible at
+  // 4.1530, infeasible at 4.1600 (a Nelder–Mead probe gave min 0.999978 at 4.1530 and 1.000585 at
+  // 4.1600, i.e. ωb* ≈ 4.1533 for this model).
+  const StateSpace G = TwoMassPlant(0.8944, 0.02);
+  auto min_norm = [&](double wb) {
+    double best = 1e9;
+    for (int i = -10; i <= 10; ++i)
+      for (int j = -10; j <= 10; ++j) {
+        LeadRollOffController C(42.0825 * (1 + 0.002 * i), 9.0586 * (1 + 0.002 * j));
+        OneDofLoop lp = MakeOneDofLoop(G, C.ToStateSpace());
+        if (!lp.closed_loop_stable) continue;
+        HinfResult h = HinfNorm(Series(lp.S, PerformanceWeight(wb).ToStateSpace()));
+        if (h.status == HinfStatus::kOk) best = std::min(best, h.norm);
+      }
+    return best;
+  };
+  EXPECT_LT(min_norm(4.1530), 1.0);
+  EXPECT_GT(min_norm(4.1600), 1.0);
 }
 
 TEST(TwoMass, LiteralDampingViolatesTheWeightBound) {
