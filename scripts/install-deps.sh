@@ -10,6 +10,7 @@ mkdir -p "$CACHE/src"
 PKGS=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libspectra-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev
+  libsdp-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   emscripten binaryen

@@ -1,0 +1,26 @@
+// CSDP backend (primal-dual interior point for semidefinite programs; native only for now, the
+// WASM build compiles the stub). The problem must be a linear SDP:
+//   minimize cᵀx  subject to  F0 + Σ x_i F_i ⪰ 0,  b_lo ≤ A x ≤ b_hi,  lower ≤ x ≤ upper,
+// which is CSDP's dual form with y = x, a = c, and one block per LMI plus one diagonal block for
+// the scalar inequalities (CSDP's user guide, "the SDP problem").
+#pragma once
+
+#include "optim/solver.h"
+
+namespace ew::optim {
+
+class CsdpSolver final : public Solver {
+ public:
+  std::string name() const override { return "CSDP"; }
+  bool available() const override;
+  /// Linear cost, LMIs, linear inequalities, bounds. No smooth costs, no nonlinear constraints,
+  /// no equalities (they leave the dual without an interior point). Progress is reported only at
+  /// start and end: CSDP offers no per-iteration hook in its library interface.
+  Support Supports(const Problem& problem) const override;
+
+ private:
+  void DoSolve(const Problem& problem, const Vec& x0, const SolveOptions& options,
+               Result& result) const override;
+};
+
+}  // namespace ew::optim

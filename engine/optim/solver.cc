@@ -1,0 +1,127 @@
+#include "optim/solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "optim/csdp_solver.h"
+#include "optim/ipopt_solver.h"
+#include "optim/nlopt_solver.h"
+
+namespace ew::optim {
+
+const char* ToString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved: return "solved";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kIterationLimit: return "iteration limit";
+    case SolveStatus::kInvalidInput: return "invalid input";
+    case SolveStatus::kSolverError: return "solver error";
+    case SolveStatus::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+std::optional<std::string> SolveOptions::Validate() const {
+  if (max_iterations <= 0)
+    return "options.max_iterations: expected a positive number, got " + std::to_string(max_iterations);
+  if (!(tolerance > 0) || !std::isfinite(tolerance))
+    return "options.tolerance: expected a positive finite number, got " + std::to_string(tolerance);
+  if (!(constraint_tolerance > 0) || !std::isfinite(constraint_tolerance))
+    return "options.constraint_tolerance: expected a positive finite number, got " +
+           std::to_string(constraint_tolerance);
+  return std::nullopt;
+}
+
+std::string Result::BriefReport() const {
+  std::ostringstream os;
+  os.precision(9);
+  os << solver << ": " << ToString(status);
+  if (std::isfinite(cost)) os << ", cost " << cost;
+  if (std::isfinite(constraint_violation)) os << ", violation " << constraint_violation;
+  os << ", " << iterations << " iterations, " << function_evaluations << " evaluations, ";
+  os.precision(3);
+  os << wall_seconds * 1e3 << " ms";
+  if (!backend_message.empty()) os << " [" << backend_code << ": " << backend_message << "]";
+  return os.str();
+}
+
+Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& options) const {
+  const auto start = std::chrono::steady_clock::now();
+  Result result;
+  result.solver = name();
+  const auto finish = [&]() -> Result {
+    result.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  const auto reject = [&](SolveStatus status, std::string message) {
+    result.status = status;
+    result.backend_message = std::move(message);
+    return finish();
+  };
+  if (auto bad = options.Validate()) return reject(SolveStatus::kInvalidInput, *bad);
+  try {
+    if (auto bad = problem.Validate(x0)) return reject(SolveStatus::kInvalidInput, *bad);
+  } catch (const std::exception& e) {
+    return reject(SolveStatus::kInvalidInput, std::string("evaluating at x0 threw: ") + e.what());
+  }
+  if (!available()) return reject(SolveStatus::kSolverError, name() + " is not compiled into this build");
+  if (Support s = Supports(problem); !s) return reject(SolveStatus::kInvalidInput, s.explanation);
+
+  result.x = x0;
+  try {
+    DoSolve(problem, x0, options, result);
+  } catch (const std::exception& e) {
+    result.status = SolveStatus::kSolverError;
+    result.backend_message = std::string("exception during solve: ") + e.what();
+  }
+  if (result.x.size() == problem.num_variables() && result.x.allFinite()) {
+    try {
+      result.cost = problem.EvalCost(result.x);
+      result.constraint_violation = problem.MaxViolation(result.x);
+    } catch (const std::exception& e) {
+      result.status = SolveStatus::kSolverError;
+      result.backend_message = std::string("evaluating the result threw: ") + e.what();
+    }
+    // A local method that "converges" to an infeasible point has not solved the problem.
+    if (result.status == SolveStatus::kSolved &&
+        !(result.constraint_violation <= options.constraint_tolerance)) {
+      result.status = SolveStatus::kInfeasible;
+      result.backend_message += " (returned point violates the constraints by " +
+                                std::to_string(result.constraint_violation) + ")";
+    }
+  } else if (result.status == SolveStatus::kSolved) {
+    result.status = SolveStatus::kSolverError;
+    result.backend_message += " (returned a non-finite point)";
+  }
+  return finish();
+}
+
+std::vector<std::unique_ptr<Solver>> AllSolvers() {
+  std::vector<std::unique_ptr<Solver>> all;
+  all.push_back(std::make_unique<CsdpSolver>());
+  all.push_back(std::make_unique<IpoptSolver>());
+  all.push_back(std::make_unique<NloptSolver>(NloptAlgorithm::kSlsqp));
+  all.push_back(std::make_unique<NloptSolver>(NloptAlgorithm::kAugLag));
+  all.push_back(std::make_unique<NloptSolver>(NloptAlgorithm::kCobyla));
+  return all;
+}
+
+std::unique_ptr<Solver> ChooseSolver(const Problem& problem, std::string* why) {
+  std::string reasons;
+  for (auto& s : AllSolvers()) {
+    if (!s->available()) {
+      reasons += s->name() + ": not compiled into this build\n";
+      continue;
+    }
+    Support support = s->Supports(problem);
+    if (support) return std::move(s);
+    reasons += s->name() + ": " + support.explanation + "\n";
+  }
+  if (why) *why = reasons;
+  return nullptr;
+}
+
+}  // namespace ew::optim
