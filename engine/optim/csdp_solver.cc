@@ -228,6 +228,7 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
   int code;
   {
     StdoutSilencer quiet(!options.verbose);
+    initsoln(total, k, C, a, constraints, &X, &y, &Z);  // easy_sdp starts from (X, y, Z)
     code = easy_sdp(total, k, C, a, constraints, problem.constant_cost(), &X, &y, &Z, &pobj, &dobj);
   }
   result.x = Eigen::Map<const Vec>(y + 1, k);

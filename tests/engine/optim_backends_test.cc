@@ -1,0 +1,154 @@
+// Every backend runs every reference problem it supports (optim_fixtures.h); the ones it does not
+// support must say why.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "optim/csdp_solver.h"
+#include "optim/ipopt_solver.h"
+#include "optim/nlopt_solver.h"
+#include "optim_fixtures.h"
+
+namespace ew::optim {
+namespace {
+
+// Accuracy each backend is held to on the fixtures. Gradient-based and interior-point methods
+// converge to the optimality tolerance (1e-8) and reach the published digits; COBYLA builds
+// linear models from function values only and stops at trust radius ~tolerance, so it is held
+// to 1e-5 relative in cost and 1e-3 in x.
+struct Accuracy {
+  double cost_rel;
+  double x_abs;
+};
+Accuracy AccuracyOf(const Solver& s) {
+  if (s.name() == "NLopt COBYLA") return {1e-5, 1e-3};
+  return {1e-6, 1e-4};
+}
+
+SolveOptions FixtureOptions() {
+  SolveOptions o;
+  o.max_iterations = 20000;  // NLopt counts evaluations; COBYLA needs thousands on Rosenbrock
+  return o;
+}
+
+class BackendFixtureTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(BackendFixtureTest, SolvesEveryFixtureItSupports) {
+  const auto solvers = AllSolvers();
+  const Solver& solver = *solvers[GetParam()];
+  if (!solver.available()) {
+    EXPECT_FALSE(solver.Supports(fixtures::Hs071().problem));
+    GTEST_SKIP() << solver.name() << " is not compiled into this build";
+  }
+  int solved_fixtures = 0;
+  for (const fixtures::Reference& ref : fixtures::All()) {
+    SCOPED_TRACE(solver.name() + " on " + ref.name + " (" + ref.source + ")");
+    const Support support = solver.Supports(ref.problem);
+    if (!support) {
+      EXPECT_FALSE(support.explanation.empty());
+      const Result r = solver.Solve(ref.problem, ref.x0, FixtureOptions());
+      EXPECT_EQ(r.status, SolveStatus::kInvalidInput);
+      EXPECT_EQ(r.backend_message, support.explanation);
+      continue;
+    }
+    ++solved_fixtures;
+    const Result r = solver.Solve(ref.problem, ref.x0, FixtureOptions());
+    SCOPED_TRACE(r.BriefReport());
+    std::printf("  %-22s %s\n", ref.name.c_str(), r.BriefReport().c_str());
+    ASSERT_EQ(r.status, ref.expected) << ToString(r.status);
+    EXPECT_EQ(r.solver, solver.name());
+    EXPECT_GE(r.wall_seconds, 0.0);
+    EXPECT_FALSE(r.backend_message.empty());
+    if (ref.expected != SolveStatus::kSolved) continue;
+    const Accuracy acc = AccuracyOf(solver);
+    EXPECT_NEAR(r.cost, ref.f_star, acc.cost_rel * std::max(1.0, std::abs(ref.f_star)));
+    EXPECT_LE(r.constraint_violation, 1e-6);
+    if (ref.x_star.size() > 0) EXPECT_LE((r.x - ref.x_star).cwiseAbs().maxCoeff(), acc.x_abs);
+  }
+  EXPECT_GT(solved_fixtures, 0) << solver.name() << " supports none of the fixtures";
+}
+
+std::string BackendName(const ::testing::TestParamInfo<int>& info) {
+  std::string n = AllSolvers()[info.param]->name();
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, BackendFixtureTest,
+                         ::testing::Range(0, static_cast<int>(AllSolvers().size())), BackendName);
+
+TEST(LyapunovLmi, CsdpReturnsTheLyapunovSolution) {
+  CsdpSolver csdp;
+  if (!csdp.available()) GTEST_SKIP() << "CSDP is not compiled into this build";
+  const fixtures::Reference ref = fixtures::LyapunovLmi();
+  const Result r = csdp.Solve(ref.problem, ref.x0);
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  // Rebuild X and check the Lyapunov residual ‖AᵀX + XA + I‖ rather than stored digits only.
+  const Mat& A = fixtures::StableA();
+  const auto E = fixtures::SymmetricBasis(3);
+  Mat X = Mat::Zero(3, 3);
+  for (size_t k = 0; k < E.size(); ++k) X += r.x[k] * E[k];
+  const Mat residual = A.transpose() * X + X * A + Mat::Identity(3, 3);
+  EXPECT_LT(residual.norm(), 1e-5) << residual;
+  EXPECT_NEAR(X.trace(), ref.f_star, 1e-6 * ref.f_star);
+  // The closed form itself: P solves the Lyapunov equation.
+  const Mat P = fixtures::LyapunovSolution(A);
+  EXPECT_LT((A.transpose() * P + P * A + Mat::Identity(3, 3)).norm(), 1e-12);
+}
+
+TEST(LyapunovLmi, NlpBackendsExplainThatTheyTakeNoLmi) {
+  const fixtures::Reference ref = fixtures::LyapunovLmi();
+  EXPECT_EQ(NloptSolver(NloptAlgorithm::kSlsqp).Supports(ref.problem).explanation,
+            "NLopt SLSQP does not handle linear matrix inequalities (lmis[0] \"-(A'X + XA + I) >= "
+            "0\"); use an SDP backend (CSDP)");
+}
+
+TEST(Csdp, ExplainsSmoothCosts) {
+  EXPECT_EQ(CsdpSolver().Supports(fixtures::Hs071().problem).explanation,
+            CsdpSolver().available()
+                ? "CSDP needs a linear cost; costs[0] \"x1 x4 (x1+x2+x3) + x3\" is a general smooth "
+                  "cost (use Ipopt or NLopt)"
+                : "CSDP is not compiled into this build (the WASM build has no BLAS/LAPACK for it yet)");
+}
+
+TEST(Csdp, InfeasibleLmiIsReportedInfeasible) {
+  CsdpSolver csdp;
+  if (!csdp.available()) GTEST_SKIP();
+  // x ≥ 1 (as a 1×1 LMI x − 1 ⪰ 0) and x ≤ 0 (bound) cannot both hold.
+  Problem p;
+  p.AddVariable("x", -kInf, 0.0);
+  p.AddLinearCost(Vec::Ones(1));
+  p.AddLmi({"x - 1 >= 0", -Mat::Ones(1, 1), {0}, {Mat::Ones(1, 1)}});
+  const Result r = csdp.Solve(p, Vec::Zero(1));
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.BriefReport();
+}
+
+TEST(ChooseSolver, PicksByFeatures) {
+  std::string why;
+  auto nlp = ChooseSolver(fixtures::Hs071().problem, &why);
+  ASSERT_NE(nlp, nullptr) << why;
+#ifdef EIGENWORK_HAVE_IPOPT
+  EXPECT_EQ(nlp->name(), "Ipopt");
+#else
+  EXPECT_EQ(nlp->name(), "NLopt SLSQP");
+#endif
+  auto sdp = ChooseSolver(fixtures::LyapunovLmi().problem, &why);
+  if (CsdpSolver().available()) {
+    ASSERT_NE(sdp, nullptr) << why;
+    EXPECT_EQ(sdp->name(), "CSDP");
+  } else {
+    EXPECT_EQ(sdp, nullptr);
+  }
+  // An LMI with a smooth cost fits no backend: every one explains itself.
+  Problem mixed = fixtures::LyapunovLmi().problem;
+  mixed.AddCost("smooth", [](const Vec& x) { return x.squaredNorm(); });
+  EXPECT_EQ(ChooseSolver(mixed, &why), nullptr);
+  EXPECT_NE(why.find("Ipopt"), std::string::npos) << why;
+  EXPECT_NE(why.find("CSDP"), std::string::npos) << why;
+  EXPECT_NE(why.find("NLopt COBYLA"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace ew::optim
