@@ -12,6 +12,7 @@ namespace ew::optim {
 namespace {
 
 std::string Num(double v) {
+  if (std::isnan(v)) return "nan";  // the sign of a NaN prints differently between libraries
   std::ostringstream os;
   os.precision(12);
   os << v;
