@@ -19,6 +19,8 @@ std::optional<std::string> HomotopyOptions::Validate() const {
     if (schedule.back() != 1.0)
       return "homotopy.schedule: expected to end at 1, got " + std::to_string(schedule.back());
   }
+  if (max_solves < 1)
+    return "homotopy.max_solves: expected a positive number, got " + std::to_string(max_solves);
   if (max_halvings < 0)
     return "homotopy.max_halvings: expected a non-negative number, got " + std::to_string(max_halvings);
   return std::nullopt;
@@ -45,20 +47,30 @@ HomotopyResult SolveHomotopy(const Solver& solver, const ProblemFamily& family, 
   Vec x = x0;
   bool have_solution = false;
   double last_lambda = 0.0;
+  int solves = 0;
   for (double target : schedule) {
     double lambda = target;
-    for (int halvings = 0;; ++halvings) {
+    int failures = 0;  // consecutive failed attempts towards `target`
+    while (true) {
+      if (solves++ >= options.max_solves) {
+        out.final = out.steps.back().result;
+        out.final.status = SolveStatus::kIterationLimit;
+        out.final.backend_message = "homotopy: max_solves (" + std::to_string(options.max_solves) +
+                                    ") reached before lambda = " + std::to_string(target);
+        return out;
+      }
       Result r = solver.Solve(family(lambda), x, solve_options);
       out.steps.push_back({lambda, r});
       if (r.ok()) {
         x = r.x;  // warm start for the next λ
         have_solution = true;
         last_lambda = lambda;
+        failures = 0;
         if (lambda == target) break;
         lambda = target;  // the intermediate step worked: try the scheduled one again
         continue;
       }
-      const bool retry = have_solution && halvings < options.max_halvings &&
+      const bool retry = have_solution && ++failures <= options.max_halvings &&
                          r.status != SolveStatus::kCancelled && r.status != SolveStatus::kInvalidInput;
       if (!retry) {
         out.final = r;

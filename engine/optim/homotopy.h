@@ -22,6 +22,8 @@ struct HomotopyOptions {
   /// When a step fails, retry at the midpoint between the last solved λ and the failed one, at
   /// most this many times in a row, before giving up.
   int max_halvings = 4;
+  /// Cap on the total number of solves (scheduled steps plus retries).
+  int max_solves = 200;
   std::optional<std::string> Validate() const;
 };
 

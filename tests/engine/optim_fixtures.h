@@ -212,8 +212,11 @@ inline Reference LyapunovLmi() {
 // Small bilinear least squares: z = (x, y) ∈ [−3, 3]², one product w = x·y, residuals
 // (w − 2, √ε (x − 2), √ε (y − 1)) with ε = 0.1. Global minimum f = 0 at (2, 1). The hyperbola
 // x y = 2 has a second branch in the negative quadrant; there the ε terms have a local minimum
-// (f ≈ 1.1), separated from (2, 1) by the region x y ≈ 0 where the first residual is ≈ −2.
-// A local solve from the bad start (−2, −1) stays on that branch.
+// (f ≈ 1.689 at (−1.186, −1.508), found by all local backends), separated from (2, 1) by the
+// region x y ≈ 0 where the first residual is ≈ −2. A local solve from the bad start (−2, −1)
+// stays on that branch. The λ = 0 relaxation min (t − 2)² + ε(x − 2)² + ε(y − 1)² over Γ' is
+// convex and its minimum (2, 1, t = 2) lies in Γ', so the homotopy starts at the global point
+// and only has to hold it while λ → 1 (a small, easy instance by design).
 constexpr double kBilinearEps = 0.1;
 
 inline McCormickHomotopy BilinearLeastSquares() {
