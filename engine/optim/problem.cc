@@ -155,6 +155,11 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
       if (g.size() != n)
         return Expected(path + " gradient", std::to_string(n) + " values", std::to_string(g.size()));
       if (!g.allFinite()) return Expected(path + " gradient at x0", "finite values", "a non-finite entry");
+    } else if (!CentralDifferenceGradient(c.value, x0).allFinite()) {
+      // The fallback is checked once here: x0 on the edge of the cost's domain (sqrt at 0, log
+      // near 0) gives a non-finite difference quotient that would derail the backend.
+      return Expected(path + " central-difference gradient at x0", "finite values",
+                      "a non-finite entry (x0 too close to the edge of the cost's domain?)");
     }
   }
   for (size_t k = 0; k < least_squares_.size(); ++k) {
@@ -176,6 +181,9 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
         return Expected(path + " Jacobian",
                         std::to_string(c.residuals) + "x" + std::to_string(n) + " matrix",
                         std::to_string(J.rows()) + "x" + std::to_string(J.cols()));
+      if (!J.allFinite()) return Expected(path + " Jacobian at x0", "finite values", "a non-finite entry");
+    } else if (!CentralDifferenceJacobian(c.residual, c.residuals, x0).allFinite()) {
+      return Expected(path + " central-difference Jacobian at x0", "finite values", "a non-finite entry");
     }
   }
   for (size_t k = 0; k < constraints_.size(); ++k) {
@@ -213,6 +221,8 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
       if (!values.allFinite()) return Expected(path + " Jacobian at x0", "finite values", "a non-finite entry");
     } else if (!c.pattern.empty()) {
       return Expected(path + " Jacobian", "a Jacobian function for the declared pattern", "none");
+    } else if (!CentralDifferenceJacobian(c.values, m, x0).allFinite()) {
+      return Expected(path + " central-difference Jacobian at x0", "finite values", "a non-finite entry");
     }
   }
   for (size_t k = 0; k < linear_.size(); ++k) {

@@ -125,6 +125,40 @@ TEST(Csdp, InfeasibleLmiIsReportedInfeasible) {
   EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.BriefReport();
 }
 
+TEST(Csdp, LmiWithLinearInequalityAndBounds) {
+  CsdpSolver csdp;
+  if (!csdp.available()) GTEST_SKIP();
+  // min 2x + y  s.t.  [[x−1, 1.5], [1.5, x−1]] ⪰ 0 (eigenvalues x − 1 ± 1.5, so x ≥ 2.5),
+  // x + y ≥ 3, y ≤ 1. Closed form: 2x + y = x + (x + y) ≥ 2.5 + 3 = 5.5, attained at
+  // x = 2.5, y = 0.5 (which meets y ≤ 1): both the LMI and the linear row are active.
+  Problem p;
+  p.AddVariable("x");
+  p.AddVariable("y", -kInf, 1.0);
+  p.AddLinearCost(Eigen::Vector2d(2.0, 1.0));
+  Mat F0(2, 2);
+  F0 << -1, 1.5, 1.5, -1;
+  p.AddLmi({"x >= 2.5 as an LMI", F0, {0}, {Mat::Identity(2, 2)}});
+  p.AddLinearConstraint("x + y >= 3", Eigen::RowVector2d(1, 1), Vec::Constant(1, 3.0),
+                        Vec::Constant(1, kInf));
+  const Result r = csdp.Solve(p, Vec::Zero(2));
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  EXPECT_NEAR(r.cost, 5.5, 1e-6) << r.BriefReport();
+  EXPECT_NEAR(r.x[0], 2.5, 1e-6);
+  EXPECT_NEAR(r.x[1], 0.5, 1e-6);
+  EXPECT_LE(r.constraint_violation, 1e-6);
+}
+
+TEST(Csdp, ExplainsEqualities) {
+  Problem p;
+  p.AddVariable("x");
+  p.AddLinearCost(Vec::Ones(1));
+  p.AddLinearEquality("x = 1", Mat::Ones(1, 1), Vec::Ones(1));
+  if (!CsdpSolver().available()) GTEST_SKIP();
+  EXPECT_EQ(CsdpSolver().Supports(p).explanation,
+            "the CSDP backend does not take linear equalities (eliminate them by parameterizing "
+            "the affine set)");
+}
+
 TEST(ChooseSolver, PicksByFeatures) {
   std::string why;
   auto nlp = ChooseSolver(fixtures::Hs071().problem, &why);

@@ -78,6 +78,16 @@ TEST(OptimBadInput, CostNotFiniteAtStart) {
   ExpectInvalidEverywhere(p, Vec::Constant(1, -0.5), "costs[0] \"log\" at x0: expected a finite value, got nan");
 }
 
+TEST(OptimBadInput, CentralDifferenceFallbackIsChecked) {
+  Problem p;
+  p.AddVariable("x", 0, 1);
+  p.AddCost("sqrt", [](const Vec& x) { return std::sqrt(x[0]); });  // no gradient: fallback
+  ExpectInvalidEverywhere(p, Vec::Zero(1),
+                          "costs[0] \"sqrt\" central-difference gradient at x0: expected finite "
+                          "values, got a non-finite entry (x0 too close to the edge of the cost's "
+                          "domain?)");
+}
+
 TEST(OptimBadInput, UnsymmetricLmi) {
   fixtures::Reference ref = fixtures::LyapunovLmi();
   LinearMatrixInequality lmi = ref.problem.lmis()[0];
@@ -85,6 +95,15 @@ TEST(OptimBadInput, UnsymmetricLmi) {
   lmi.F[0](0, 1) += 1.0;
   ref.problem.AddLmi(lmi);
   ExpectInvalidEverywhere(ref.problem, ref.x0, "lmis[1] \"skew\" F[0]: expected a symmetric matrix, got an unsymmetric one");
+}
+
+TEST(OptimBadInput, LeastSquaresJacobianOfWrongShape) {
+  fixtures::Reference ref = fixtures::BoundedRosenbrock();
+  ref.problem.AddLeastSquaresCost(
+      "wrong shape", 1, [](const Vec& x, Vec& r) { r[0] = x[0]; },
+      [](const Vec&, Mat& J) { J = Mat::Ones(2, 2); });
+  ExpectInvalidEverywhere(ref.problem, ref.x0,
+                          "least_squares[1] \"wrong shape\" Jacobian: expected 1x2 matrix, got 2x2");
 }
 
 TEST(OptimBadInput, OptionsNameTheOption) {
