@@ -2,6 +2,7 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -154,7 +155,14 @@ void NloptSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOpti
   }
   nlopt_set_maxeval(opt.get(), options.max_iterations);
   nlopt_set_ftol_rel(opt.get(), options.tolerance);
-  nlopt_set_xtol_rel(opt.get(), options.tolerance);
+  // COBYLA's x tolerance (its final trust radius, relative) is floored at kCobylaMinXtol: with
+  // 1e-8 it was seen on HS071 in the WASM build (rounding differs slightly from native) to keep
+  // shrinking its trust region until the evaluation budget ran out, at the right cost. x to 1e-6
+  // still gives the cost to ~1e-6 at an active bound and ~1e-12 at an interior minimum.
+  constexpr double kCobylaMinXtol = 1e-6;
+  nlopt_set_xtol_rel(opt.get(), algorithm_ == NloptAlgorithm::kCobyla
+                                    ? std::max(options.tolerance, kCobylaMinXtol)
+                                    : options.tolerance);
 
   // NLopt keeps x inside the bounds only if it starts there.
   Vec x = x0.cwiseMax(lb).cwiseMin(ub);

@@ -86,6 +86,36 @@ TEST(McCormick, HomotopyMapEndsAtTheOriginalCost) {
   for (double lambda : {0.0, 0.5}) EXPECT_NEAR(h.Lifted(lambda).EvalCost(h.Lift(z)), f, 1e-14);
 }
 
+TEST(McCormick, LiftedProblemCarriesTheBaseTerms) {
+  // Base terms (a cost without gradient, a linear row, a nonlinear row without Jacobian) see only
+  // the original variables; in the lifted problem they are padded for t.
+  Problem base;
+  base.AddVariable("x", -3.0, 3.0);
+  base.AddVariable("y", -3.0, 3.0);
+  base.AddCost("x^4", [](const Vec& z) { return std::pow(z[0], 4); });
+  base.AddLinearInequality("x + y <= 2.5", Eigen::RowVector2d(1, 1), Vec::Constant(1, 2.5));
+  base.AddConstraint("x^2 <= 4", Vec::Constant(1, -kInf), Vec::Constant(1, 4.0),
+                     [](const Vec& z, Vec& g) { g[0] = z[0] * z[0]; });
+  BilinearResidual r;
+  r.residuals = 1;
+  r.value = [](const Vec&, const Vec& w, Vec& out) { out[0] = w[0] - 1.0; };
+  const McCormickHomotopy h(base, {{0, 1}}, r);
+  ASSERT_FALSE(h.error()) << *h.error();
+  const Vec z = Eigen::Vector2d(1.5, 0.5);
+  const Problem lifted = h.Lifted(0.5);
+  ASSERT_EQ(lifted.num_variables(), 3);
+  EXPECT_FALSE(lifted.Validate(h.Lift(z))) << *lifted.Validate(h.Lift(z));
+  EXPECT_NEAR(lifted.EvalCost(h.Lift(z)), std::pow(1.5, 4) + std::pow(0.75 - 1.0, 2), 1e-14);
+  EXPECT_LE(lifted.MaxViolation(h.Lift(z)), 0.0);
+  EXPECT_NEAR(lifted.MaxViolation(h.Lift(Eigen::Vector2d(2.5, 0.5))), 2.25, 1e-12);  // x² ≤ 4
+  const DerivativeCheck check = CheckDerivatives(lifted, h.Lift(z));
+  EXPECT_TRUE(check.ok) << check.Report();
+  Vec grad;
+  lifted.EvalCost(h.Lift(z), &grad);
+  // d/dx [x⁴ + ((1−λ)t + λxy − 1)²] = 4x³ + 2(r)(λy), r = −0.25, λ = 0.5, y = 0.5.
+  EXPECT_NEAR(grad[0], 4 * std::pow(1.5, 3) + 2 * (-0.25) * 0.25, 1e-6);
+}
+
 // The fixture's point: from the bad start a plain local solve ends in the negative-quadrant
 // local minimum, while McCormick relaxation (λ = 0, convex) + homotopy reaches (2, 1), f = 0.
 TEST(BilinearLeastSquares, LocalSolveStallsHomotopyReachesGlobal) {

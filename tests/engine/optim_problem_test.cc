@@ -116,6 +116,11 @@ TEST(OptimBadInput, OptionsNameTheOption) {
 }
 
 TEST(OptimBadInput, ThrowingUserFunctionIsASolverErrorNotACrash) {
+#ifdef __EMSCRIPTEN__
+  // The WASM engine is compiled without exception catching (TOOLCHAIN.md #7): a throw from a
+  // user function aborts there. Native builds catch it and return kSolverError.
+  GTEST_SKIP() << "ew_engine is built without -fexceptions for WASM";
+#endif
   Problem p;
   p.AddVariable("x", -1, 1);
   int calls = 0;
