@@ -24,7 +24,7 @@ std::optional<std::vector<int>> AddMcCormickEnvelopes(Problem& problem,
       const Variable& var = problem.variables()[v];
       if (!std::isfinite(var.lower) || !std::isfinite(var.upper))
         return fail(path + ": expected finite bounds on \"" + var.name + "\", got [" +
-                    std::to_string(var.lower) + ", " + std::to_string(var.upper) + "]");
+                    FormatNumber(var.lower) + ", " + FormatNumber(var.upper) + "]");
     }
   }
   const int nt = static_cast<int>(terms.size());
@@ -152,6 +152,10 @@ Vec McCormickHomotopy::Lift(const Vec& z) const {
 Problem McCormickHomotopy::Original() const {
   // The residual sees the exact products w_i = z_x z_y; no auxiliary variables.
   Problem p = base_;
+  if (error_) {
+    p.AddBuildError(*error_);
+    return p;
+  }
   const int n = base_.num_variables(), m = residual_.residuals;
   const int nt = static_cast<int>(terms_.size());
   const auto terms = terms_;
@@ -186,6 +190,10 @@ Problem McCormickHomotopy::Lifted(double lambda) const {
   const int nt = static_cast<int>(terms_.size());
   Problem p;
   for (const Variable& v : base_.variables()) p.AddVariable(v.name, v.lower, v.upper);
+  if (error_) {
+    p.AddBuildError(*error_);
+    return p;
+  }
   AddMcCormickEnvelopes(p, terms_);  // t and eq. (2.6); validity checked in the constructor
   CopyWidened(base_, p);
   const auto terms = terms_;

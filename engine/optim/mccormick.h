@@ -51,7 +51,8 @@ class McCormickHomotopy {
  public:
   McCormickHomotopy(Problem base, std::vector<BilinearTerm> terms, BilinearResidual residual);
 
-  /// Empty when the base problem's bounds allow the envelopes; otherwise the reason.
+  /// Empty when the base problem's bounds allow the envelopes; otherwise the reason, which
+  /// Original() and Lifted() also carry (their solves end as "invalid input" with it).
   const std::optional<std::string>& error() const { return error_; }
   int num_original() const { return base_.num_variables(); }
 

@@ -11,13 +11,6 @@ namespace ew::optim {
 
 namespace {
 
-std::string Num(double v) {
-  if (std::isnan(v)) return "nan";  // the sign of a NaN prints differently between libraries
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 std::string Quote(const std::string& s) { return "\"" + s + "\""; }
 
@@ -32,6 +25,14 @@ bool IsSymmetric(const Mat& M) {
 }
 
 }  // namespace
+
+std::string FormatNumber(double v) {
+  if (std::isnan(v)) return "nan";  // the sign of a NaN prints differently between libraries
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
 
 int Problem::AddVariable(std::string name, double lower, double upper) {
   variables_.push_back({std::move(name), lower, upper});
@@ -121,6 +122,7 @@ ProblemFeatures Problem::Features() const {
 }
 
 std::optional<std::string> Problem::Validate(const Vec& x0) const {
+  if (!build_errors_.empty()) return build_errors_.front();
   const int n = num_variables();
   if (n == 0) return Expected("variables", "at least one variable", "none");
   for (int i = 0; i < n; ++i) {
@@ -130,13 +132,13 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
       return Expected(path, "bounds that are numbers", "nan");
     if (v.lower > v.upper)
       return Expected(path, "lower bound <= upper bound",
-                      "lower " + Num(v.lower) + " > upper " + Num(v.upper));
+                      "lower " + FormatNumber(v.lower) + " > upper " + FormatNumber(v.upper));
   }
   if (x0.size() != n) return Expected("x0", std::to_string(n) + " values", std::to_string(x0.size()));
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(x0[i]))
       return Expected("x0[" + std::to_string(i) + "] " + Quote(variables_[i].name),
-                      "a finite number", Num(x0[i]));
+                      "a finite number", FormatNumber(x0[i]));
   if (costs_.empty() && least_squares_.empty() && linear_cost_.size() == 0)
     return Expected("cost", "at least one cost term", "none");
   if (linear_cost_.size() > n)
@@ -148,7 +150,7 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
     const std::string path = "costs[" + std::to_string(k) + "] " + Quote(c.name);
     if (!c.value) return Expected(path, "a value function", "none");
     const double f = c.value(x0);
-    if (!std::isfinite(f)) return Expected(path + " at x0", "a finite value", Num(f));
+    if (!std::isfinite(f)) return Expected(path + " at x0", "a finite value", FormatNumber(f));
     if (c.gradient) {
       Vec g = Vec::Zero(n);
       c.gradient(x0, g);
@@ -196,7 +198,7 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
     for (int r = 0; r < m; ++r)
       if (!(c.lower[r] <= c.upper[r]))
         return Expected(path + " row " + std::to_string(r), "lower bound <= upper bound",
-                        "lower " + Num(c.lower[r]) + " > upper " + Num(c.upper[r]));
+                        "lower " + FormatNumber(c.lower[r]) + " > upper " + FormatNumber(c.upper[r]));
     if (!c.values) return Expected(path, "a value function", "none");
     Vec g = Vec::Zero(m);
     c.values(x0, g);
@@ -237,7 +239,7 @@ std::optional<std::string> Problem::Validate(const Vec& x0) const {
     for (int r = 0; r < c.A.rows(); ++r)
       if (!(c.lower[r] <= c.upper[r]))
         return Expected(path + " row " + std::to_string(r), "lower bound <= upper bound",
-                        "lower " + Num(c.lower[r]) + " > upper " + Num(c.upper[r]));
+                        "lower " + FormatNumber(c.lower[r]) + " > upper " + FormatNumber(c.upper[r]));
   }
   for (size_t k = 0; k < lmis_.size(); ++k) {
     const LinearMatrixInequality& L = lmis_[k];

@@ -22,6 +22,9 @@ using Vec = Eigen::VectorXd;
 using Mat = Eigen::MatrixXd;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// Shortest round-trip-ish text of a number for messages (12 significant digits, "nan", "inf").
+std::string FormatNumber(double v);
+
 struct Variable {
   std::string name;
   double lower = -kInf;
@@ -109,6 +112,9 @@ class Problem {
   void AddLinearEquality(std::string name, const Mat& A, const Vec& b);   // A x = b
   void AddLinearInequality(std::string name, const Mat& A, const Vec& b); // A x ≤ b
   void AddLmi(LinearMatrixInequality lmi);
+  /// Records a mistake found while building the problem (for example by a builder such as
+  /// McCormickHomotopy); Validate reports the first one, so a solve ends as "invalid input".
+  void AddBuildError(std::string message) { build_errors_.push_back(std::move(message)); }
 
   int num_variables() const { return static_cast<int>(variables_.size()); }
   const std::vector<Variable>& variables() const { return variables_; }
@@ -153,6 +159,7 @@ class Problem {
   std::vector<NonlinearConstraint> constraints_;
   std::vector<LinearConstraint> linear_;
   std::vector<LinearMatrixInequality> lmis_;
+  std::vector<std::string> build_errors_;
 };
 
 }  // namespace ew::optim

@@ -65,6 +65,28 @@ TEST(McCormick, NeedsFiniteBounds) {
   EXPECT_EQ(error, "mccormick[0]: expected finite bounds on \"y\", got [-inf, inf]");
 }
 
+TEST(McCormick, UnboundedTermMakesEverySolveInvalidInput) {
+  Problem base;
+  base.AddVariable("x", -1.0, 1.0);
+  base.AddVariable("y", 0.0, kInf);
+  BilinearResidual r;
+  r.residuals = 1;
+  r.value = [](const Vec&, const Vec& w, Vec& out) { out[0] = w[0] - 1.0; };
+  const McCormickHomotopy h(base, {{0, 1}}, r);
+  ASSERT_TRUE(h.error());
+  const std::string message = "mccormick[0]: expected finite bounds on \"y\", got [0, inf]";
+  EXPECT_EQ(*h.error(), message);
+  auto solver = ChooseSolver(fixtures::Hs071().problem);
+  ASSERT_NE(solver, nullptr);
+  for (const Problem& p : {h.Lifted(0.0), h.Lifted(1.0)}) {
+    const Result res = solver->Solve(p, Vec::Zero(p.num_variables()));
+    EXPECT_EQ(res.status, SolveStatus::kInvalidInput);
+    EXPECT_EQ(res.backend_message, message);
+  }
+  const HomotopyResult hr = SolveHomotopy(*solver, h.Family(), Vec::Zero(2));
+  EXPECT_EQ(hr.final.status, SolveStatus::kInvalidInput);
+}
+
 TEST(McCormick, LiftedDerivativesAreCorrect) {
   const McCormickHomotopy h = fixtures::BilinearLeastSquares();
   ASSERT_FALSE(h.error()) << *h.error();
