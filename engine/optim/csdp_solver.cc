@@ -18,6 +18,31 @@ extern "C" {
 }
 #endif
 
+#ifdef EW_CSDP_ENABLED
+namespace ew::optim::detail {
+// The solve in progress on this thread, seen by user_exit below.
+struct CsdpMonitor {
+  const Problem* problem;
+  ProgressGate* gate;
+  int iterations = 0;
+};
+thread_local CsdpMonitor* csdp_monitor = nullptr;
+}  // namespace ew::optim::detail
+
+// CSDP calls user_exit once per iteration through the dynamic symbol table (libsdp's own
+// definition returns 0); a definition in the program takes precedence, which is CSDP's documented
+// way to watch and stop a solve. Returning 1 stops the iteration.
+extern "C" int user_exit(int, int k, struct blockmatrix, double*, double dobj, double,
+                         double, struct constraintmatrix*, struct blockmatrix, double* y,
+                         struct blockmatrix, struct paramstruc) {
+  ew::optim::detail::CsdpMonitor* m = ew::optim::detail::csdp_monitor;
+  if (m == nullptr) return 0;
+  ++m->iterations;
+  const ew::optim::Vec x = Eigen::Map<const ew::optim::Vec>(y + 1, k);
+  return m->gate->Report(m->iterations, dobj, m->problem->MaxViolation(x)) ? 0 : 1;
+}
+#endif
+
 namespace ew::optim {
 
 #ifndef EW_CSDP_ENABLED
@@ -226,17 +251,25 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
   double* y = nullptr;
   double pobj = 0, dobj = 0;
   int code;
+  detail::CsdpMonitor monitor{&problem, &gate};
   {
     StdoutSilencer quiet(!options.verbose);
     initsoln(total, k, C, a, constraints, &X, &y, &Z);  // easy_sdp starts from (X, y, Z)
+    detail::csdp_monitor = &monitor;
     code = easy_sdp(total, k, C, a, constraints, problem.constant_cost(), &X, &y, &Z, &pobj, &dobj);
+    detail::csdp_monitor = nullptr;
   }
+  result.iterations = monitor.iterations;
   result.x = Eigen::Map<const Vec>(y + 1, k);
   result.function_evaluations = 0;
   result.backend_code = code;
   result.backend_message = CsdpCodeName(code);
   free_prob(total, k, C, a, constraints, X, y, Z);
 
+  if (gate.stopped()) {
+    result.status = SolveStatus::kCancelled;
+    return;
+  }
   switch (code) {
     case 0:
     case 3: result.status = SolveStatus::kSolved; break;
@@ -244,7 +277,6 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
     case 4: result.status = SolveStatus::kIterationLimit; break;
     default: result.status = SolveStatus::kSolverError;
   }
-  gate.Report(1, problem.EvalCost(result.x), problem.MaxViolation(result.x));  // final state
 }
 
 #endif

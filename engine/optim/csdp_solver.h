@@ -14,8 +14,11 @@ class CsdpSolver final : public Solver {
   std::string name() const override { return "CSDP"; }
   bool available() const override;
   /// Linear cost, LMIs, linear inequalities, bounds. No smooth costs, no nonlinear constraints,
-  /// no equalities (they leave the dual without an interior point). Progress is reported only at
-  /// start and end: CSDP offers no per-iteration hook in its library interface.
+  /// no equalities or fixed variables (they leave the dual without an interior point).
+  /// Progress: once at the start, then once per CSDP iteration through CSDP's `user_exit` hook
+  /// (defined in csdp_solver.cc, overriding libsdp's default), which also stops the solve.
+  /// CSDP's own tolerances and iteration limit apply (defaults or a param.csdp in the working
+  /// directory): SolveOptions::tolerance and max_iterations do not reach easy_sdp.
   Support Supports(const Problem& problem) const override;
 
  private:

@@ -213,6 +213,40 @@ TEST(OptimCancel, CsdpHonoursAStopRequestedAtTheStart) {
   EXPECT_EQ(r.status, SolveStatus::kCancelled) << r.BriefReport();
 }
 
+TEST(OptimCancel, CsdpStopsMidSolveThroughUserExit) {
+  CsdpSolver csdp;
+  if (!csdp.available()) GTEST_SKIP();
+  const fixtures::Reference ref = fixtures::LyapunovLmi();
+  int last_iteration = -1;
+  SolveOptions o;
+  o.progress = [&](const Progress& p) {
+    last_iteration = p.iteration;
+    return p.iteration < 3;
+  };
+  const Result r = csdp.Solve(ref.problem, ref.x0, o);
+  EXPECT_EQ(r.status, SolveStatus::kCancelled) << r.BriefReport();
+  EXPECT_EQ(last_iteration, 3);
+  EXPECT_EQ(r.iterations, 3);
+}
+
+TEST(OptimProgress, CsdpReportsEveryIteration) {
+  CsdpSolver csdp;
+  if (!csdp.available()) GTEST_SKIP();
+  const fixtures::Reference ref = fixtures::LyapunovLmi();
+  std::vector<Progress> log;
+  SolveOptions o;
+  o.progress = [&](const Progress& p) {
+    log.push_back(p);
+    return true;
+  };
+  const Result r = csdp.Solve(ref.problem, ref.x0, o);
+  ASSERT_TRUE(r.ok()) << r.BriefReport();
+  ASSERT_GT(r.iterations, 3);
+  ASSERT_EQ(static_cast<int>(log.size()), r.iterations + 1);  // the start, then each iteration
+  for (size_t i = 0; i < log.size(); ++i) EXPECT_EQ(log[i].iteration, static_cast<int>(i));
+  EXPECT_NEAR(log.back().cost, ref.f_star, 1e-5 * ref.f_star);
+}
+
 TEST(OptimProgress, IpoptReportsEveryIteration) {
   IpoptSolver ipopt;
   if (!ipopt.available()) GTEST_SKIP();
