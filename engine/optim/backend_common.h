@@ -1,9 +1,23 @@
 // Internal helpers shared by the backends (not part of the public surface).
 #pragma once
 
+#include <exception>
+#include <string>
+
 #include "optim/solver.h"
 
 namespace ew::optim::detail {
+
+/// Text of the exception being handled (call inside a catch block): what() for std::exception.
+inline std::string CurrentExceptionText() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an exception not derived from std::exception";
+  }
+}
 
 /// Support rule shared by the smooth NLP backends (Ipopt, NLopt): everything except LMIs.
 inline Support NlpSupport(const Problem& problem, const std::string& backend) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct CsdpMonitor {
   const Problem* problem;
   ProgressGate* gate;
   int iterations = 0;
+  std::string error;  // an exception from the callback must not unwind through CSDP's C frames
 };
 thread_local CsdpMonitor* csdp_monitor = nullptr;
 }  // namespace ew::optim::detail
@@ -38,8 +40,13 @@ extern "C" int user_exit(int, int k, struct blockmatrix, double*, double dobj, d
   ew::optim::detail::CsdpMonitor* m = ew::optim::detail::csdp_monitor;
   if (m == nullptr) return 0;
   ++m->iterations;
-  const ew::optim::Vec x = Eigen::Map<const ew::optim::Vec>(y + 1, k);
-  return m->gate->Report(m->iterations, dobj, m->problem->MaxViolation(x)) ? 0 : 1;
+  try {
+    const ew::optim::Vec x = Eigen::Map<const ew::optim::Vec>(y + 1, k);
+    return m->gate->Report(m->iterations, dobj, m->problem->MaxViolation(x)) ? 0 : 1;
+  } catch (...) {
+    m->error = ew::optim::detail::CurrentExceptionText();
+    return 1;
+  }
 }
 #endif
 
@@ -266,6 +273,11 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
   result.backend_message = CsdpCodeName(code);
   free_prob(total, k, C, a, constraints, X, y, Z);
 
+  if (!monitor.error.empty()) {
+    result.status = SolveStatus::kSolverError;
+    result.backend_message += "; the progress callback threw: " + monitor.error;
+    return;
+  }
   if (gate.stopped()) {
     result.status = SolveStatus::kCancelled;
     return;

@@ -123,8 +123,8 @@ class Adapter final : public Ipopt::TNLP {
     try {
       f();
       return true;
-    } catch (const std::exception& e) {
-      if (error_.empty()) error_ = e.what();
+    } catch (...) {
+      if (error_.empty()) error_ = detail::CurrentExceptionText();
       return false;
     }
   }

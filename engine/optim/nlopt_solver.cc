@@ -33,8 +33,8 @@ struct Context {
   bool want_infeasibility = false;
 };
 
-void Fail(Context& c, const std::exception& e) {
-  if (c.error.empty()) c.error = e.what();
+void Fail(Context& c) {  // call inside a catch block
+  if (c.error.empty()) c.error = detail::CurrentExceptionText();
   nlopt_force_stop(c.opt);
 }
 
@@ -55,8 +55,8 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
     const double infeasibility = c.want_infeasibility ? c.problem->MaxViolation(xv) : 0.0;
     if (!c.gate->Report(c.result->iterations, f, infeasibility)) nlopt_force_stop(c.opt);
     return f;
-  } catch (const std::exception& e) {
-    Fail(c, e);
+  } catch (...) {
+    Fail(c);
     return HUGE_VAL;
   }
 }
@@ -77,9 +77,9 @@ void Constraints(unsigned m, double* out, unsigned n, const double* x, double* g
     for (size_t e = 0; e < c.pattern.size(); ++e) J(c.pattern[e].first, c.pattern[e].second) += values[e];
     for (unsigned k = 0; k < m; ++k)  // NLopt wants ∂c_k/∂x_j at grad[k·n + j]
       for (unsigned j = 0; j < n; ++j) grad[k * n + j] = rows[k].sign * J(rows[k].index, j);
-  } catch (const std::exception& e) {
+  } catch (...) {
     for (unsigned k = 0; k < m; ++k) out[k] = HUGE_VAL;
-    Fail(c, e);
+    Fail(c);
   }
 }
 

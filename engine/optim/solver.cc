@@ -5,6 +5,7 @@
 #include <exception>
 #include <sstream>
 
+#include "optim/backend_common.h"
 #include "optim/csdp_solver.h"
 #include "optim/ipopt_solver.h"
 #include "optim/nlopt_solver.h"
@@ -64,8 +65,8 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
   if (auto bad = options.Validate()) return reject(SolveStatus::kInvalidInput, *bad);
   try {
     if (auto bad = problem.Validate(x0)) return reject(SolveStatus::kInvalidInput, *bad);
-  } catch (const std::exception& e) {
-    return reject(SolveStatus::kInvalidInput, std::string("evaluating at x0 threw: ") + e.what());
+  } catch (...) {
+    return reject(SolveStatus::kInvalidInput, "evaluating at x0 threw: " + detail::CurrentExceptionText());
   }
   if (!available()) return reject(SolveStatus::kSolverError, name() + " is not compiled into this build");
   if (Support s = Supports(problem); !s) return reject(SolveStatus::kInvalidInput, s.explanation);
@@ -73,17 +74,17 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
   result.x = x0;
   try {
     DoSolve(problem, x0, options, result);
-  } catch (const std::exception& e) {
+  } catch (...) {
     result.status = SolveStatus::kSolverError;
-    result.backend_message = std::string("exception during solve: ") + e.what();
+    result.backend_message = "exception during solve: " + detail::CurrentExceptionText();
   }
   if (result.x.size() == problem.num_variables() && result.x.allFinite()) {
     try {
       result.cost = problem.EvalCost(result.x);
       result.constraint_violation = problem.MaxViolation(result.x);
-    } catch (const std::exception& e) {
+    } catch (...) {
       result.status = SolveStatus::kSolverError;
-      result.backend_message = std::string("evaluating the result threw: ") + e.what();
+      result.backend_message = "evaluating the result threw: " + detail::CurrentExceptionText();
     }
     // A local method that "converges" to an infeasible point has not solved the problem.
     if (result.status == SolveStatus::kSolved &&
