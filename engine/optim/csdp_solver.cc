@@ -258,7 +258,7 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
   double* y = nullptr;
   double pobj = 0, dobj = 0;
   int code;
-  detail::CsdpMonitor monitor{&problem, &gate};
+  detail::CsdpMonitor monitor{&problem, &gate, 0, {}};
   {
     StdoutSilencer quiet(!options.verbose);
     initsoln(total, k, C, a, constraints, &X, &y, &Z);  // easy_sdp starts from (X, y, Z)
