@@ -247,6 +247,19 @@ TEST(OptimProgress, CsdpReportsEveryIteration) {
   EXPECT_NEAR(log.back().cost, ref.f_star, 1e-5 * ref.f_star);
 }
 
+TEST(OptimLimits, IterationLimitIsAStatus) {
+  const fixtures::Reference ref = fixtures::Hs071();
+  for (const auto& solver : AllSolvers()) {
+    if (!solver->available() || !solver->Supports(ref.problem)) continue;
+    SolveOptions o;
+    o.max_iterations = 3;  // Ipopt iterations; NLopt evaluations
+    const Result r = solver->Solve(ref.problem, ref.x0, o);
+    EXPECT_EQ(r.status, SolveStatus::kIterationLimit) << r.BriefReport();
+    EXPECT_EQ(r.x.size(), 4);
+    EXPECT_TRUE(std::isfinite(r.cost)) << r.BriefReport();
+  }
+}
+
 TEST(OptimProgress, IpoptReportsEveryIteration) {
   IpoptSolver ipopt;
   if (!ipopt.available()) GTEST_SKIP();
