@@ -1,0 +1,68 @@
+// Undamped free vibration K φ = ω² M φ (thesis A appendix D): the k lowest modes, mass-normalized
+// with the sign rule of thesis A §3-2, and the residual ‖Kφ − ω² Mφ‖ of every mode.
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <limits>
+#include <string>
+
+namespace ew::modal {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+enum class ModalMethod {
+  kAuto,         // dense up to `dense_limit` dofs, shift-invert above
+  kDense,        // Eigen::GeneralizedSelfAdjointEigenSolver on dense copies
+  kShiftInvert,  // Spectra SymGEigsShiftSolver, (K − σM)⁻¹ by a sparse LDLᵀ (Eigen Simplicial)
+};
+
+struct ModalOptions {
+  int num_modes = 8;                   // k lowest modes
+  ModalMethod method = ModalMethod::kAuto;
+  long dense_limit = 1200;             // kAuto: dense at or below this many dofs
+  /// Shift σ (rad²/s²). Must be below the lowest eigenvalue, which is 0 for a structure with
+  /// rigid-body modes; K − σM is then positive definite and LDLᵀ needs no pivoting.
+  /// NaN: σ = −1e-6 · tr(K)/tr(M), i.e. scaled to the model, well below its first flexible mode.
+  double shift = std::numeric_limits<double>::quiet_NaN();
+  int ncv = 0;                         // Lanczos basis size; 0: max(2k + 1, k + 16), ≤ n
+  int max_iterations = 1000;
+  double tolerance = 1e-10;            // Spectra's relative tolerance on the Ritz values
+
+  /// Empty if valid, otherwise a message naming the option and the violated constraint.
+  std::string Validate() const;
+};
+
+enum class ModalStatus { kOk, kInvalidOptions, kFactorizationFailed, kNotConverged };
+
+struct ModalResult {
+  ModalStatus status = ModalStatus::kOk;
+  std::string message;
+  std::string method;           // "dense" or "shift-invert"
+  Eigen::VectorXd eigenvalues;  // λ_r = ω_r², ascending
+  Eigen::VectorXd omega;        // rad/s, √max(λ, 0) (rigid-body modes: 0)
+  Eigen::MatrixXd modes;        // n × k; φᵀ M φ = 1; first significant entry positive
+  Eigen::VectorXd residuals;    // ‖K φ_r − λ_r M φ_r‖₂ (N per unit modal coordinate)
+  /// residuals_r / (‖K φ_r‖ + |λ_r| ‖M φ_r‖): scale-free, ~1e-12 for a converged mode.
+  Eigen::VectorXd relative_residuals;
+  double residual_max = 0.0;    // max of relative_residuals
+  double factorization_seconds = 0.0, solve_seconds = 0.0;
+  int iterations = 0;
+
+  bool ok() const { return status == ModalStatus::kOk; }
+};
+
+ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
+                         const ModalOptions& options = {});
+ModalResult ComputeModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
+                         const ModalOptions& options = {});
+
+/// Index of the first entry with |φ_i| > 1e-6 · max|φ| (the "first element" of thesis A §3-2,
+/// made robust against entries that are zero only up to round-off).
+long FirstSignificantEntry(const Eigen::VectorXd& phi);
+
+/// Scales every column to φᵀ M φ = 1 and flips it so that its first significant entry is
+/// positive (thesis A §3-2: μ_r := 1, sign(φ_r(1)) = 1).
+void NormalizeModes(const SparseMatrix& M, Eigen::MatrixXd& modes);
+
+}  // namespace ew::modal

@@ -1,0 +1,67 @@
+// The parameterized block with a centred rectangular hole of thesis A chapter 6 (figure 6-1,
+// Table 6-1), meshed with nx × ny nodes of plane-strain Q4 elements (appendix A/B).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "structure/assembled_model.h"
+#include "structure/plane_strain_q4.h"
+
+namespace ew::structure {
+
+enum class BlockSensor {
+  kTopRight,         // figure 6-1: u at the top-right corner
+  kRightEdgeHeight,  // figure 6-8: u on the right edge, `sensor_height` above the bottom
+};
+
+/// Defaults are Table 6-1 and the §6-2 mesh (nx = 201, ny = 401).
+struct BlockWithHoleSpec {
+  double Lx = 0.6, Ly = 0.3;  // m
+  double depth = 0.6;         // m (L_z, the plane-strain thickness)
+  ElasticMaterial material{210e9, 0.33, 7000};
+  double Hx_percent = 50.0;   // hole width, % of Lx
+  double Hy_percent = 5.0;    // hole height, % of Ly
+  int nx = 201, ny = 401;     // nodes; both odd (§6-2, symmetry)
+  BlockSensor sensor = BlockSensor::kTopRight;
+  double sensor_height = 0.051;  // m above the bottom, for kRightEdgeHeight (17 % of Ly)
+
+  /// Throws ew::InputError (path `prefix.ny`, `prefix.Hy_percent`, …) for even or too small nx,
+  /// ny, non-positive sizes or material values, ν outside (−1, 0.5), a hole size outside
+  /// [0, 100) %, a hole edge that does not fall on a grid line (eq. (6-3)–(6-6): with ny_el
+  /// elements, Hy must be a multiple of 200/ny_el %), or a sensor height that is not on a node.
+  void Validate(const std::string& prefix) const;
+
+  /// The hole-height resolution rs of eq. (6-6) on this grid: 100 / (n_h − 1) = 200 / ny_el (%).
+  double HyResolution() const { return 200.0 / (ny - 1); }
+};
+
+struct BlockWithHoleModel {
+  BlockWithHoleSpec spec;
+  AssembledModel fe;           // K, M on the free dofs; mass in kg
+  std::vector<bool> solid;     // per element (row-major from the bottom-left): not in the hole
+  long actuator_dof = -1;      // free index of u at the middle of the left edge
+  long sensor_dof = -1;        // free index of u at the sensor node
+  int actuator_node = -1, sensor_node = -1;
+  /// Free indices of the u and v dofs of the outer-boundary nodes (the characteristic dofs
+  /// φ_ch of thesis A §3-3 used for ordering by mode shape; FINDINGS.md).
+  std::vector<long> outer_boundary_dofs;
+
+  /// Node n = j·nx + i sits at (i·Lx/(nx−1), j·Ly/(ny−1)); full dofs u = 2n, v = 2n + 1.
+  Eigen::Vector2d NodePosition(int node) const;
+};
+
+/// Meshes, assembles (Eigen sparse, triplets) and constrains the block: every element whose
+/// centroid lies inside the hole is removed, nodes left without an element are dropped, and the
+/// bottom nodes are on rollers (v = 0). Calls spec.Validate("block").
+BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec);
+
+/// The reference model of thesis A appendix A (FINDINGS.md: 2 elements of 0.3 × 1 m, nx = 3,
+/// ny = 2, depth 1 m, no hole, nothing constrained): full 12 × 12 K and M of eq., (A-5).
+struct AppendixAModel {
+  Eigen::MatrixXd K, M;
+};
+AppendixAModel BuildAppendixAReference();
+
+}  // namespace ew::structure
