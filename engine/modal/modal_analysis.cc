@@ -53,9 +53,24 @@ ModalResult Fail(ModalStatus status, std::string message) {
   return r;
 }
 
-void Finish(const SparseMatrix& K, const SparseMatrix& M, ModalResult& r) {
+double NormInf(const SparseMatrix& A) {
+  Eigen::VectorXd rows = Eigen::VectorXd::Zero(A.rows());
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) rows(it.row()) += std::fabs(it.value());
+  return A.rows() > 0 ? rows.maxCoeff() : 0.0;
+}
+
+void Finish(const SparseMatrix& K, const SparseMatrix& M, const ModalOptions& o,
+            ModalResult& r) {
   NormalizeModes(M, r.modes);
   const long k = r.modes.cols();
+  const double scale = K.diagonal().sum() / M.diagonal().sum();
+  for (long i = 0; i < k; ++i)
+    if (std::fabs(r.eigenvalues(i)) <= o.rigid_body_tolerance * scale) {
+      r.eigenvalues(i) = 0.0;
+      ++r.rigid_body_modes;
+    }
+  const double nK = NormInf(K), nM = NormInf(M);
   r.omega = r.eigenvalues.array().max(0.0).sqrt();
   r.residuals.resize(k);
   r.relative_residuals.resize(k);
@@ -63,7 +78,8 @@ void Finish(const SparseMatrix& K, const SparseMatrix& M, ModalResult& r) {
     Eigen::VectorXd Kp = K * r.modes.col(i), Mp = M * r.modes.col(i);
     const double lambda = r.eigenvalues(i);
     r.residuals(i) = (Kp - lambda * Mp).norm();
-    r.relative_residuals(i) = r.residuals(i) / (Kp.norm() + std::fabs(lambda) * Mp.norm());
+    r.relative_residuals(i) =
+        r.residuals(i) / ((nK + std::fabs(lambda) * nM) * r.modes.col(i).norm());
   }
   r.residual_max = k > 0 ? r.relative_residuals.maxCoeff() : 0.0;
 }
@@ -90,6 +106,7 @@ std::string ModalOptions::Validate() const {
     return "ncv: expected 0 (automatic) or more than num_modes, got " + std::to_string(ncv);
   if (max_iterations < 1) return "max_iterations: expected at least 1";
   if (!(tolerance > 0)) return "tolerance: expected a positive number";
+  if (!(rigid_body_tolerance >= 0)) return "rigid_body_tolerance: expected a number >= 0";
   return {};
 }
 
@@ -133,7 +150,7 @@ ModalResult ComputeModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
   r.eigenvalues = es.eigenvalues().head(k);
   r.modes = es.eigenvectors().leftCols(k);
   r.solve_seconds = Seconds(t0, t1);
-  Finish(SparseMatrix(K.sparseView()), SparseMatrix(M.sparseView()), r);
+  Finish(SparseMatrix(K.sparseView()), SparseMatrix(M.sparseView()), o, r);
   return r;
 }
 
@@ -191,7 +208,7 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
   }
   r.eigenvalues = solver.eigenvalues();
   r.modes = solver.eigenvectors();
-  Finish(K, M, r);
+  Finish(K, M, options, r);
   return r;
 }
 

@@ -20,7 +20,7 @@ enum class ModalMethod {
 struct ModalOptions {
   int num_modes = 8;                   // k lowest modes
   ModalMethod method = ModalMethod::kAuto;
-  long dense_limit = 1200;             // kAuto: dense at or below this many dofs
+  long dense_limit = 600;              // kAuto: dense at or below this many dofs (O(n³))
   /// Shift σ (rad²/s²). Must be below the lowest eigenvalue, which is 0 for a structure with
   /// rigid-body modes; K − σM is then positive definite and LDLᵀ needs no pivoting.
   /// NaN: σ = −1e-6 · tr(K)/tr(M), i.e. scaled to the model, well below its first flexible mode.
@@ -28,6 +28,10 @@ struct ModalOptions {
   int ncv = 0;                         // Lanczos basis size; 0: max(2k + 1, k + 16), ≤ n
   int max_iterations = 1000;
   double tolerance = 1e-10;            // Spectra's relative tolerance on the Ritz values
+  /// Eigenvalues with |λ| ≤ rigid_body_tolerance · tr(K)/tr(M) are rigid-body modes and set to
+  /// exactly 0 (a solver returns them as round-off of either sign, e.g. λ ≈ 3e-4 on the
+  /// 201 × 401 block whose first flexible λ is 2.3e8). 0 disables the snapping.
+  double rigid_body_tolerance = 1e-12;
 
   /// Empty if valid, otherwise a message naming the option and the violated constraint.
   std::string Validate() const;
@@ -43,9 +47,12 @@ struct ModalResult {
   Eigen::VectorXd omega;        // rad/s, √max(λ, 0) (rigid-body modes: 0)
   Eigen::MatrixXd modes;        // n × k; φᵀ M φ = 1; first significant entry positive
   Eigen::VectorXd residuals;    // ‖K φ_r − λ_r M φ_r‖₂ (N per unit modal coordinate)
-  /// residuals_r / (‖K φ_r‖ + |λ_r| ‖M φ_r‖): scale-free, ~1e-12 for a converged mode.
+  /// Backward error residuals_r / ((‖K‖∞ + |λ_r| ‖M‖∞) ‖φ_r‖₂): scale-free, ≲ 1e-10 for a
+  /// converged mode, rigid-body modes included (their Kφ is round-off, so a ratio to ‖Kφ‖ would
+  /// mean nothing).
   Eigen::VectorXd relative_residuals;
   double residual_max = 0.0;    // max of relative_residuals
+  int rigid_body_modes = 0;     // number of eigenvalues snapped to 0
   double factorization_seconds = 0.0, solve_seconds = 0.0;
   int iterations = 0;
 
