@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <thread>
 #include <vector>
 
+#include "modal/block_sweep.h"
 #include "modal/modal_analysis.h"
 #include "modal/mode_ordering.h"
 #include "structure/block_with_hole.h"
@@ -47,56 +47,30 @@ int Single(int nx, int ny, double hy, int k) {
 }
 
 int Sweep(int nx, int ny, double from, double to, double step) {
-  std::vector<double> hys;
-  for (double h = from; h <= to + 1e-9; h += step) hys.push_back(h);
-  const int kKeep = 4, kTrack = 6;
-  std::vector<modal::ModalResult> results(hys.size());
-  std::vector<std::vector<long>> boundary(hys.size());
-  double t0 = Now();
-  auto work = [&](size_t first) {
-    for (size_t s = first; s < hys.size(); s += 2) {
-      structure::BlockWithHoleSpec spec;
-      spec.nx = nx;
-      spec.ny = ny;
-      spec.Hy_percent = hys[s];
-      structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
-      modal::ModalOptions opt;
-      opt.num_modes = kTrack;
-      opt.method = modal::ModalMethod::kShiftInvert;
-      results[s] = modal::ComputeModes(m.fe.K, m.fe.M, opt);
-      // Outer-boundary dofs are numbered identically for every Hy (hole nodes are interior), so
-      // restricted shapes are comparable across samples.
-      boundary[s] = m.outer_boundary_dofs;
-    }
-  };
-  std::thread a(work, 0), b(work, 1);
-  a.join();
-  b.join();
-  std::printf("sweep of %zu samples on %d x %d: %.1f s (2 threads)\n", hys.size(), nx, ny,
-              Now() - t0);
-  std::vector<Eigen::MatrixXd> shapes;
-  double worst = 0;
-  for (size_t s = 0; s < hys.size(); ++s) {
-    if (!results[s].ok()) {
-      std::printf("Hy %.1f: %s\n", hys[s], results[s].message.c_str());
-      return 1;
-    }
-    worst = std::max(worst, results[s].residual_max);
-    shapes.push_back(modal::RestrictToDofs(results[s].modes, boundary[s]));
-    std::printf("Hy %5.1f  f [Hz]:", hys[s]);
-    for (long i = 0; i < results[s].omega.size(); ++i)
-      std::printf(" %9.2f", results[s].omega(i) / (2 * M_PI));
-    // Thesis ordering (FINDINGS.md): the 4 lowest modes re-ordered by MAC against Hy = first.
-    std::vector<int> p = modal::OrderByShape(shapes.back().leftCols(kKeep),
-                                             shapes.front().leftCols(kKeep));
+  modal::BlockSweepOptions o;
+  o.base.nx = nx;
+  o.base.ny = ny;
+  for (double h = from; h <= to + 1e-9; h += step) o.hy_percent.push_back(h);
+  modal::BlockSweepResult r = modal::SweepBlockWithHole(o);
+  if (!r.ok()) {
+    std::printf("%s\n", r.message.c_str());
+    return 1;
+  }
+  std::printf("sweep of %zu samples on %d x %d: %.1f s (%d threads)\n", r.hy_percent.size(), nx,
+              ny, r.seconds, o.threads);
+  for (size_t s = 0; s < r.hy_percent.size(); ++s) {
+    std::printf("Hy %5.1f  mass %7.2f kg  f [Hz]:", r.hy_percent[s], r.mass[s]);
+    for (long i = 0; i < r.modes[s].omega.size(); ++i)
+      std::printf(" %9.2f", r.modes[s].omega(i) / (2 * M_PI));
     std::printf("   shape order:");
-    for (int r : p) std::printf(" %d", r + 1);
+    for (int p : r.shape_order[s]) std::printf(" %d", p + 1);
     std::printf("\n");
   }
-  std::printf("max relative residual %.2e\n", worst);
-  for (const auto& sw : modal::DetectModeSwitches(shapes))
+  std::printf("max relative residual %.2e\n", r.residual_max);
+  for (const auto& sw : r.switches)
     std::printf("mode switch between Hy %.1f and %.1f %%: modes %d <-> %d (MAC %.3f)\n",
-                hys[sw.sample], hys[sw.sample + 1], sw.mode_a + 1, sw.mode_b + 1, sw.mac);
+                r.hy_percent[sw.sample], r.hy_percent[sw.sample + 1], sw.mode_a + 1,
+                sw.mode_b + 1, sw.mac);
   return 0;
 }
 
