@@ -48,7 +48,11 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
       if (out.modes[s].ok()) shapes[s] = RestrictToDofs(out.modes[s].modes, m.outer_boundary_dofs);
     }
   };
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  const size_t threads = 1;  // no std::thread without pthreads; the browser uses workers instead
+#else
   const size_t threads = std::min<size_t>(static_cast<size_t>(options.threads), n);
+#endif
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
   work(0, threads);

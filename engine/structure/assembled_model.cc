@@ -2,6 +2,18 @@
 
 namespace ew::structure {
 
+void NumberFreeDofs(const std::vector<bool>& used, const std::vector<bool>& fixed,
+                    AssembledModel& model) {
+  const long n_full = static_cast<long>(used.size());
+  model.full_to_free.assign(n_full, -1);
+  model.free_dofs.clear();
+  for (long d = 0; d < n_full; ++d) {
+    if (!used[d] || fixed[d]) continue;
+    model.full_to_free[d] = static_cast<long>(model.free_dofs.size());
+    model.free_dofs.push_back(d);
+  }
+}
+
 AssembledModel EliminateDofs(long n_full, const Triplets& K, const Triplets& M,
                              const std::vector<bool>& fixed, double mass) {
   std::vector<bool> used(n_full, false);
@@ -9,12 +21,7 @@ AssembledModel EliminateDofs(long n_full, const Triplets& K, const Triplets& M,
   for (const auto& t : K) used[t.row()] = true;
   AssembledModel out;
   out.mass = mass;
-  out.full_to_free.assign(n_full, -1);
-  for (long d = 0; d < n_full; ++d) {
-    if (!used[d] || fixed[d]) continue;
-    out.full_to_free[d] = static_cast<long>(out.free_dofs.size());
-    out.free_dofs.push_back(d);
-  }
+  NumberFreeDofs(used, fixed, out);
   auto reduce = [&](const Triplets& full) {
     Triplets kept;
     kept.reserve(full.size());

@@ -23,6 +23,11 @@ struct AssembledModel {
   long FreeIndex(long dof) const { return full_to_free.at(dof); }
 };
 
+/// Free numbering from the full one: dof d is free when used[d] and not fixed[d]. Fills
+/// free_dofs and full_to_free of `model` (matrices left empty).
+void NumberFreeDofs(const std::vector<bool>& used, const std::vector<bool>& fixed,
+                    AssembledModel& model);
+
 /// Builds the free-dof matrices from full-numbering triplets. `fixed[d]` marks constrained dofs;
 /// dofs that no triplet touches (nodes inside a hole) are removed too, since they carry neither
 /// mass nor stiffness.

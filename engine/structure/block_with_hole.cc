@@ -105,35 +105,53 @@ BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec) {
   BlockWithHoleModel out;
   out.spec = spec;
   out.solid.assign(static_cast<size_t>(nxe) * nye, true);
-  Triplets K, M;
-  K.reserve(static_cast<size_t>(nxe) * nye * 64);
-  M.reserve(static_cast<size_t>(nxe) * nye * 64);
+  // First pass: which elements are solid and which dofs they touch. The centroid (i + ½, j + ½)
+  // lies inside the hole exactly when the element index does.
+  std::vector<bool> used(n_full, false), fixed(n_full, false);
   long solid_count = 0;
   for (int j = 0; j < nye; ++j)
     for (int i = 0; i < nxe; ++i) {
-      // The centroid (i + ½, j + ½) lies inside the hole exactly when the element index does.
       if (i >= g.hole_i0 && i < g.hole_i1 && j >= g.hole_j0 && j < g.hole_j1) {
         out.solid[static_cast<size_t>(j) * nxe + i] = false;
         continue;
       }
       ++solid_count;
+      for (int node : {j * g.nx + i, j * g.nx + i + 1, (j + 1) * g.nx + i, (j + 1) * g.nx + i + 1})
+        used[2 * node] = used[2 * node + 1] = true;
+    }
+  for (int i = 0; i < g.nx; ++i) fixed[2 * i + 1] = true;  // rollers: v = 0 on the bottom row
+  out.fe.mass = spec.material.rho * spec.depth * g.dx * g.dy * solid_count;
+  NumberFreeDofs(used, fixed, out.fe);
+  // Second pass: element matrices straight into the free numbering (fixed dofs skipped).
+  Triplets K, M;
+  K.reserve(static_cast<size_t>(solid_count) * 64);
+  M.reserve(static_cast<size_t>(solid_count) * 32);
+  for (int j = 0; j < nye; ++j)
+    for (int i = 0; i < nxe; ++i) {
+      if (!out.solid[static_cast<size_t>(j) * nxe + i]) continue;
       const int nodes[4] = {j * g.nx + i, j * g.nx + i + 1, (j + 1) * g.nx + i,
                             (j + 1) * g.nx + i + 1};
-      int dofs[8];
+      long dofs[8];
       for (int n = 0; n < 4; ++n) {
-        dofs[2 * n] = 2 * nodes[n];
-        dofs[2 * n + 1] = 2 * nodes[n] + 1;
+        dofs[2 * n] = out.fe.full_to_free[2 * nodes[n]];
+        dofs[2 * n + 1] = out.fe.full_to_free[2 * nodes[n] + 1];
       }
-      for (int r = 0; r < 8; ++r)
-        for (int c = 0; c < 8; ++c) {
-          K.emplace_back(dofs[r], dofs[c], el.K(r, c));
-          if (el.M(r, c) != 0.0) M.emplace_back(dofs[r], dofs[c], el.M(r, c));
+      for (int c = 0; c < 8; ++c) {
+        if (dofs[c] < 0) continue;
+        for (int r = 0; r < 8; ++r) {
+          if (dofs[r] < 0) continue;
+          K.emplace_back(static_cast<int>(dofs[r]), static_cast<int>(dofs[c]), el.K(r, c));
+          if (el.M(r, c) != 0.0)
+            M.emplace_back(static_cast<int>(dofs[r]), static_cast<int>(dofs[c]), el.M(r, c));
         }
+      }
     }
-  std::vector<bool> fixed(n_full, false);
-  for (int i = 0; i < g.nx; ++i) fixed[2 * i + 1] = true;  // rollers: v = 0 on the bottom row
-  const double mass = spec.material.rho * spec.depth * g.dx * g.dy * solid_count;
-  out.fe = EliminateDofs(n_full, K, M, fixed, mass);
+  const long n_free = static_cast<long>(out.fe.free_dofs.size());
+  out.fe.K.resize(n_free, n_free);
+  out.fe.K.setFromTriplets(K.begin(), K.end());
+  Triplets().swap(K);
+  out.fe.M.resize(n_free, n_free);
+  out.fe.M.setFromTriplets(M.begin(), M.end());
 
   out.actuator_node = (g.ny / 2) * g.nx;  // middle of the left edge (ny odd)
   const int sensor_row = spec.sensor == BlockSensor::kTopRight
