@@ -1,6 +1,7 @@
 #include "modal/mode_ordering.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace ew::modal {
@@ -28,14 +29,19 @@ Eigen::MatrixXd RestrictToDofs(const Eigen::MatrixXd& modes, const std::vector<l
   return out;
 }
 
-std::vector<int> OrderByShape(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& reference) {
+std::vector<int> OrderByShape(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& reference,
+                              ShapeMeasure measure) {
   const int k = static_cast<int>(std::min(modes.cols(), reference.cols()));
-  const Eigen::MatrixXd mac = MacMatrix(reference, modes);  // (slot, candidate)
+  // mac(slot, candidate): a similarity, larger is better (−r_φ for the residual measure).
+  Eigen::MatrixXd mac = MacMatrix(reference, modes);
+  if (measure == ShapeMeasure::kResidual)
+    for (int r = 0; r < k; ++r)
+      for (int c = 0; c < k; ++c) mac(r, c) = -ShapeResidual(reference.col(r), modes.col(c));
   std::vector<int> best(k);
   std::iota(best.begin(), best.end(), 0);
   if (k <= 8) {
     std::vector<int> p = best;
-    double best_score = -1;
+    double best_score = -std::numeric_limits<double>::infinity();
     do {
       double score = 0;
       for (int r = 0; r < k; ++r) score += mac(r, p[r]);
@@ -49,7 +55,7 @@ std::vector<int> OrderByShape(const Eigen::MatrixXd& modes, const Eigen::MatrixX
   std::vector<bool> slot_done(k, false), cand_done(k, false);
   for (int step = 0; step < k; ++step) {
     int br = -1, bc = -1;
-    double bv = -1;
+    double bv = -std::numeric_limits<double>::infinity();
     for (int r = 0; r < k; ++r)
       for (int c = 0; c < k; ++c)
         if (!slot_done[r] && !cand_done[c] && mac(r, c) > bv) {

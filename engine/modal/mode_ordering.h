@@ -16,10 +16,15 @@ double ShapeResidual(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 /// The rows `dofs` of every mode: the characteristic dofs φ_ch of §3-3.
 Eigen::MatrixXd RestrictToDofs(const Eigen::MatrixXd& modes, const std::vector<long>& dofs);
 
-/// The permutation p that places modes p[r] in slot r so that the total MAC against reference
-/// slot r is maximal (exhaustive for up to 8 modes, greedy on the largest MAC beyond). `modes` and
+/// How two shapes are compared (thesis A §3-3): the MAC (larger is closer) or the residual r_φ of
+/// eq. (3-12) (smaller is closer; needs modes normalized by the rules of §3-2).
+enum class ShapeMeasure { kMac, kResidual };
+
+/// The permutation p that places modes p[r] in slot r so that the total similarity to reference
+/// slot r is best (exhaustive for up to 8 modes, greedy on the best pair beyond). `modes` and
 /// `reference` have the same number of columns and are restricted to the same dofs.
-std::vector<int> OrderByShape(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& reference);
+std::vector<int> OrderByShape(const Eigen::MatrixXd& modes, const Eigen::MatrixXd& reference,
+                              ShapeMeasure measure = ShapeMeasure::kMac);
 
 /// Applies a permutation from OrderByShape to the columns of a mode matrix / entries of a vector.
 Eigen::MatrixXd PermuteColumns(const Eigen::MatrixXd& modes, const std::vector<int>& p);

@@ -102,6 +102,8 @@ TEST(ModeOrdering, MacResidualAndPermutation) {
   std::vector<int> p = OrderByShape(modes, ref);
   EXPECT_EQ(p, (std::vector<int>{1, 2, 0}));
   EXPECT_TRUE(PermuteColumns(modes, p).col(2).isApprox(ref.col(2)));
+  // r_φ of eq. (3-12) compares magnitudes entry by entry; here it picks the same order.
+  EXPECT_EQ(OrderByShape(modes, ref, ShapeMeasure::kResidual), p);
 }
 
 // Thesis A §6-3 (FINDINGS.md): on 101 × 201 and 201 × 401 meshes, modes 4 ↔ 5 switch between
