@@ -34,7 +34,14 @@ int Single(int nx, int ny, double hy, int k) {
   modal::ModalOptions opt;
   opt.num_modes = k;
   opt.method = modal::ModalMethod::kShiftInvert;
+  modal::ModalResult amd = modal::ComputeModes(m.fe.K, m.fe.M, opt);
+  std::printf("AMD ordering: factorization %.3f s, eigensolve %.3f s\n",
+              amd.factorization_seconds, amd.solve_seconds);
+  double t2 = Now();
+  opt.ordering = m.NestedDissectionOrdering();
+  double t3 = Now();
   modal::ModalResult r = modal::ComputeModes(m.fe.K, m.fe.M, opt);
+  std::printf("nested dissection: ordering %.3f s, ", t3 - t2);
   std::printf("mesh %d x %d, Hy %.1f %%: %ld free dofs (%d before constraints), mass %.3f kg\n",
               nx, ny, hy, m.fe.size(), 2 * nx * ny, m.fe.mass);
   std::printf("assembly %.3f s, factorization %.3f s, eigensolve %.3f s (%d restarts), %s\n",

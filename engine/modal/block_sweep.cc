@@ -36,13 +36,16 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
   std::vector<Eigen::MatrixXd> shapes(n);
   ModalOptions modal = options.modal;
   modal.num_modes = options.track_modes;
+  modal.ordering.clear();  // per sample: the grid changes with Hy
   auto work = [&](size_t first, size_t stride) {
     for (size_t s = first; s < n; s += stride) {
       structure::BlockWithHoleSpec spec = options.base;
       spec.Hy_percent = options.hy_percent[s];
       structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
       out.mass[s] = m.fe.mass;
-      out.modes[s] = ComputeModes(m.fe.K, m.fe.M, modal);
+      ModalOptions sample = modal;
+      if (sample.ordering.empty()) sample.ordering = m.NestedDissectionOrdering();
+      out.modes[s] = ComputeModes(m.fe.K, m.fe.M, sample);
       // The outer-boundary dofs are numbered alike for every Hy (the hole is interior), so the
       // restricted shapes of different samples are comparable entry by entry.
       if (out.modes[s].ok()) shapes[s] = RestrictToDofs(out.modes[s].modes, m.outer_boundary_dofs);

@@ -18,31 +18,55 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 /// y = (K − σM)⁻¹ x through a sparse LDLᵀ; the operator interface Spectra's shift-invert
-/// generalized solver expects (rows, cols, set_shift, perform_op).
+/// generalized solver expects (rows, cols, set_shift, perform_op). With a given elimination
+/// order the matrix is permuted once (P A Pᵀ) and factored without further reordering;
+/// otherwise Eigen's AMD ordering is used.
 class LdltShiftInvert {
  public:
   using Scalar = double;
-  LdltShiftInvert(const SparseMatrix& K, const SparseMatrix& M) : K_(K), M_(M) {}
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  LdltShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const std::vector<int>& ordering)
+      : K_(K), M_(M) {
+    if (!ordering.empty()) {
+      P_.resize(static_cast<Eigen::Index>(ordering.size()));
+      for (size_t k = 0; k < ordering.size(); ++k) P_.indices()[ordering[k]] = static_cast<int>(k);
+      permuted_ = true;
+    }
+  }
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
     SparseMatrix A = K_ - sigma * M_;
-    ldlt_.compute(A);
-    ok_ = ldlt_.info() == Eigen::Success;
-    // A negative pivot means σ is not below the spectrum (or K is indefinite).
-    if (ok_) ok_ = (ldlt_.vectorD().array() > 0).all();
+    if (permuted_) {
+      SparseMatrix B;
+      B = A.twistedBy(P_);
+      natural_.compute(B);
+      ok_ = natural_.info() == Eigen::Success && (natural_.vectorD().array() > 0).all();
+    } else {
+      amd_.compute(A);
+      // A negative pivot means σ is not below the spectrum (or K is indefinite).
+      ok_ = amd_.info() == Eigen::Success && (amd_.vectorD().array() > 0).all();
+    }
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
-    y.noalias() = ldlt_.solve(x);
+    if (permuted_) {
+      Eigen::VectorXd xp = P_ * x;
+      y.noalias() = P_.transpose() * natural_.solve(xp);
+    } else {
+      y.noalias() = amd_.solve(x);
+    }
   }
   bool ok() const { return ok_; }
 
  private:
   const SparseMatrix& K_;
   const SparseMatrix& M_;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  bool permuted_ = false;
+  Permutation P_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amd_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural_;
   bool ok_ = false;
 };
 
@@ -179,7 +203,19 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
   }
 
   using BOp = Spectra::SparseSymMatProd<double>;
-  LdltShiftInvert op(K, M);
+  if (!options.ordering.empty()) {
+    std::vector<bool> seen(n, false);
+    bool valid = static_cast<long>(options.ordering.size()) == n;
+    for (size_t i = 0; valid && i < options.ordering.size(); ++i) {
+      const int d = options.ordering[i];
+      valid = d >= 0 && d < n && !seen[d];
+      if (valid) seen[d] = true;
+    }
+    if (!valid)
+      return Fail(ModalStatus::kInvalidOptions,
+                  "ordering: expected a permutation of the " + std::to_string(n) + " free dofs");
+  }
+  LdltShiftInvert op(K, M, options.ordering);
   BOp bop(M);
   auto t0 = Clock::now();
   Spectra::SymGEigsShiftSolver<LdltShiftInvert, BOp, Spectra::GEigsMode::ShiftInvert> solver(

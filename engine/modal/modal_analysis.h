@@ -6,6 +6,7 @@
 #include <Eigen/Sparse>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace ew::modal {
 
@@ -32,6 +33,11 @@ struct ModalOptions {
   /// exactly 0 (a solver returns them as round-off of either sign, e.g. λ ≈ 3e-4 on the
   /// 201 × 401 block whose first flexible λ is 2.3e8). 0 disables the snapping.
   double rigid_body_tolerance = 1e-12;
+  /// Fill-reducing elimination order for the LDLᵀ of K − σM: ordering[k] = the free dof
+  /// eliminated k-th (a permutation of 0 … n−1). Empty: AMD. A model that knows its geometry
+  /// does better, e.g. BlockWithHoleModel::NestedDissectionOrdering() (≈ 1.7× faster
+  /// factorization than AMD on the 201 × 401 block).
+  std::vector<int> ordering;
 
   /// Empty if valid, otherwise a message naming the option and the violated constraint.
   std::string Validate() const;

@@ -171,6 +171,43 @@ BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec) {
   return out;
 }
 
+namespace {
+
+void Dissect(int i0, int i1, int j0, int j1, int nx, std::vector<int>& nodes) {
+  const int w = i1 - i0 + 1, h = j1 - j0 + 1;
+  if (w <= 0 || h <= 0) return;
+  if (w * h <= 64) {  // small blocks: any order is as good
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) nodes.push_back(j * nx + i);
+    return;
+  }
+  if (w >= h) {
+    const int m = (i0 + i1) / 2;
+    Dissect(i0, m - 1, j0, j1, nx, nodes);
+    Dissect(m + 1, i1, j0, j1, nx, nodes);
+    for (int j = j0; j <= j1; ++j) nodes.push_back(j * nx + m);
+  } else {
+    const int m = (j0 + j1) / 2;
+    Dissect(i0, i1, j0, m - 1, nx, nodes);
+    Dissect(i0, i1, m + 1, j1, nx, nodes);
+    for (int i = i0; i <= i1; ++i) nodes.push_back(m * nx + i);
+  }
+}
+
+}  // namespace
+
+std::vector<int> BlockWithHoleModel::NestedDissectionOrdering() const {
+  std::vector<int> nodes;
+  nodes.reserve(static_cast<size_t>(spec.nx) * spec.ny);
+  Dissect(0, spec.nx - 1, 0, spec.ny - 1, spec.nx, nodes);
+  std::vector<int> order;
+  order.reserve(fe.free_dofs.size());
+  for (int n : nodes)
+    for (long d : {2L * n, 2L * n + 1})
+      if (fe.full_to_free[d] >= 0) order.push_back(static_cast<int>(fe.full_to_free[d]));
+  return order;
+}
+
 AppendixAModel BuildAppendixAReference() {
   const ElasticMaterial mat{210e9, 0.33, 7000};
   const Q4Matrices el = PlaneStrainQ4(0.3, 1.0, 1.0, mat);

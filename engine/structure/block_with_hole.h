@@ -48,6 +48,11 @@ struct BlockWithHoleModel {
   /// φ_ch of thesis A §3-3 used for ordering by mode shape; FINDINGS.md).
   std::vector<long> outer_boundary_dofs;
 
+  /// A nested-dissection elimination order of the free dofs, from the grid geometry: the node
+  /// rectangle is split by a line of nodes across its longer side, both halves are ordered
+  /// recursively and the separator last. For ModalOptions::ordering.
+  std::vector<int> NestedDissectionOrdering() const;
+
   /// Node n = j·nx + i sits at (i·Lx/(nx−1), j·Ly/(ny−1)); full dofs u = 2n, v = 2n + 1.
   Eigen::Vector2d NodePosition(int node) const;
 };

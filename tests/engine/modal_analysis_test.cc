@@ -65,6 +65,23 @@ TEST(ModalAnalysis, ShiftInvertResidualsOnLargerMesh) {
   ExpectNormalized(m.fe.M, r);
 }
 
+TEST(ModalAnalysis, NestedDissectionOrderingGivesTheSameModes) {
+  structure::BlockWithHoleModel m = Block(41, 81, 30);
+  ModalOptions amd{.num_modes = 6, .method = ModalMethod::kShiftInvert};
+  ModalOptions nd = amd;
+  nd.ordering = m.NestedDissectionOrdering();
+  ASSERT_EQ(static_cast<long>(nd.ordering.size()), m.fe.size());
+  ModalResult a = ComputeModes(m.fe.K, m.fe.M, amd), b = ComputeModes(m.fe.K, m.fe.M, nd);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.message << b.message;
+  for (int i = 1; i < 6; ++i) EXPECT_NEAR(b.eigenvalues(i), a.eigenvalues(i), 1e-10 * a.eigenvalues(i));
+  EXPECT_LT(b.residual_max, 1e-10);
+  nd.ordering[0] = nd.ordering[1];  // not a permutation
+  ModalResult bad = ComputeModes(m.fe.K, m.fe.M, nd);
+  EXPECT_EQ(bad.status, ModalStatus::kInvalidOptions);
+  EXPECT_EQ(bad.message, "ordering: expected a permutation of the " + std::to_string(m.fe.size()) +
+                             " free dofs");
+}
+
 TEST(ModalAnalysis, ShiftInvertOnTheThesisBCantilever) {
   structure::AssembledModel fe = structure::AssembleBeam(structure::ThesisBCantilever());
   ModalResult r = ComputeModes(fe.K, fe.M, {.num_modes = 3, .method = ModalMethod::kShiftInvert});
@@ -113,7 +130,9 @@ TEST(ModeOrdering, MacResidualAndPermutation) {
 TEST(ModeOrdering, ModeSwitchesOfSection63On101x201) {
   auto shapes = [](double hy) {
     structure::BlockWithHoleModel m = Block(101, 201, hy);
-    ModalResult r = ComputeModes(m.fe.K, m.fe.M, {.num_modes = 6});
+    ModalOptions o{.num_modes = 6};
+    o.ordering = m.NestedDissectionOrdering();
+    ModalResult r = ComputeModes(m.fe.K, m.fe.M, o);
     EXPECT_TRUE(r.ok()) << r.message;
     EXPECT_LT(r.residual_max, 1e-9);
     return RestrictToDofs(r.modes, m.outer_boundary_dofs);
