@@ -97,6 +97,30 @@ AssembledModel AssembleBeam(const BeamModel& beam) {
   return EliminateDofs(n_full, K, M, fixed, mass);
 }
 
+BeamElementBasis BeamElementMatrices(const BeamModel& beam) {
+  BeamElementBasis out;
+  const AssembledModel whole = AssembleBeam(beam);  // validates; gives the free numbering
+  const long n = whole.size();
+  for (size_t e = 0; e < beam.elements.size(); ++e) {
+    BeamElement unit = beam.elements[e];
+    unit.rhoA = 1.0;
+    unit.EJ = 1.0;
+    const Eigen::Matrix4d me = BeamElementMass(unit), ke = BeamElementStiffness(unit);
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), K = Eigen::MatrixXd::Zero(n, n);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) {
+        const long fr = whole.FreeIndex(2 * static_cast<long>(e) + r);
+        const long fc = whole.FreeIndex(2 * static_cast<long>(e) + c);
+        if (fr < 0 || fc < 0) continue;
+        M(fr, fc) += me(r, c);
+        K(fr, fc) += ke(r, c);
+      }
+    out.M.push_back(std::move(M));
+    out.K.push_back(std::move(K));
+  }
+  return out;
+}
+
 BeamModel ThesisBCantilever(double element_length) {
   BeamModel beam;
   beam.elements.assign(3, BeamElement{element_length, 1.4, 27.0});

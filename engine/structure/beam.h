@@ -59,6 +59,15 @@ Eigen::Matrix4d BeamElementStiffness(const BeamElement& e);
 /// Assembled and constrained matrices; mass = Σ ρA l + lumped masses.
 AssembledModel AssembleBeam(const BeamModel& beam);
 
+/// The affine parameterization of thesis B eq. (4.9) for a beam: M = M_lumped + Σ_e ρA_e M_e,
+/// K = K_lumped + Σ_e EJ_e K_e, with M_e, K_e the contribution of element e per unit ρA and per
+/// unit EJ, in the constrained numbering (thesis B: the M_i, K_i printed after eq. (4.28)).
+struct BeamElementBasis {
+  std::vector<Eigen::MatrixXd> M;  // one n_free × n_free matrix per element
+  std::vector<Eigen::MatrixXd> K;
+};
+BeamElementBasis BeamElementMatrices(const BeamModel& beam);
+
 /// Thesis B §4.3.1: three equal elements, ρA = 1.4 kg/m, EJ = 27 N·m², node 0 free, node 3
 /// clamped. FINDINGS.md: the printed M0, K0 of eq. (4.27) need element length l = 3 m (the text
 /// says 1 m), so that is the default.

@@ -131,6 +131,46 @@ TEST(Beam, ThesisBTable42FirstColumn) {
     EXPECT_NEAR(r.eigenvalues(i), lambda[i], 0.5e-4 * lambda[i] * 1.0001) << "eigenvalue " << i + 1;
 }
 
+// Thesis B Table 4.1 modifications (ρA_3 + 0.8043, EJ_1 + 0.8227, EJ_2 + 0.6334, EJ_3 + 9.3940,
+// element 1 at the free end) give eq. (4.29) and Table 4.2's third column. That column prints the
+// first eigenvalue as 4.6117·10², a misprint for 10⁻²: its relative error to μ1 = 0.05 is the
+// printed 7.7666 %.
+TEST(Beam, ThesisBTable42ThirdColumnFromTable41) {
+  BeamModel b = ThesisBCantilever();
+  b.elements[2].rhoA += 0.8043;
+  b.elements[0].EJ += 0.8227;
+  b.elements[1].EJ += 0.6334;
+  b.elements[2].EJ += 9.3940;
+  AssembledModel fe = AssembleBeam(b);
+  Eigen::MatrixXd M(fe.M), K(fe.K);
+  // Eq. (4.29), 4 decimals printed; the modifications themselves are rounded to 4 decimals, so
+  // allow 2e-4.
+  EXPECT_NEAR(M(4, 4), 4.0162, 2e-4);
+  EXPECT_NEAR(M(4, 5), 0.3792, 2e-4);
+  EXPECT_NEAR(K(0, 0), 12.3657, 2e-4);
+  EXPECT_NEAR(K(2, 3), -0.1262, 2e-4);
+  EXPECT_NEAR(K(4, 4), 28.4567, 2e-4);
+  EXPECT_NEAR(K(5, 5), 85.3700, 2e-4);
+  modal::ModalResult r = modal::ComputeModes(fe.K, fe.M, {.num_modes = 6});
+  const double lambda[6] = {4.6117e-2, 1.5004, 1.1021e1, 5.6863e1, 2.0151e2, 8.3430e2};
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(r.eigenvalues(i), lambda[i], 0.5e-4 * lambda[i] * 1.0001) << "eigenvalue " << i + 1;
+  EXPECT_NEAR(std::fabs(r.eigenvalues(0) - 0.05) / 0.05 * 100, 7.7666, 1e-3);
+  // The per-element basis of eq. (4.9) rebuilds the same matrices.
+  BeamElementBasis basis = BeamElementMatrices(b);
+  Eigen::MatrixXd Msum = Eigen::MatrixXd::Zero(6, 6), Ksum = Eigen::MatrixXd::Zero(6, 6);
+  for (int e = 0; e < 3; ++e) {
+    Msum += b.elements[e].rhoA * basis.M[e];
+    Ksum += b.elements[e].EJ * basis.K[e];
+  }
+  EXPECT_LT((Msum - M).norm(), 1e-12);
+  EXPECT_LT((Ksum - K).norm(), 1e-12);
+  // M_3 of the text (the clamped element) keeps only dofs 5, 6: l/420 [156 22l; 22l 4l²].
+  EXPECT_NEAR(basis.M[2](4, 4), 3.0 / 420 * 156, 1e-12);
+  EXPECT_NEAR(basis.M[2](5, 5), 3.0 / 420 * 4 * 9, 1e-12);
+  EXPECT_EQ(basis.M[2].topLeftCorner(4, 4).norm(), 0.0);
+}
+
 TEST(Beam, SupportsMassesAndSprings) {
   // A simply supported uniform beam: ω1 = π² √(EJ / (ρA L⁴)); 20 elements are within 1e-5.
   BeamModel b;
