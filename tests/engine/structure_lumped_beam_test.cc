@@ -97,6 +97,21 @@ TEST(Lumped, FiveDofChainFrequenciesOfTable72) {
   EXPECT_LT((rr.omega - r.omega).norm(), 1e-9 * r.omega.norm());
 }
 
+// Thesis B Tables 2.2 / 3.1 are one system; its modes 4 and 5 are Table 3.3's "Original system"
+// columns (52.44 Hz with u1 = 1, 64.36 Hz with u5 = 1).
+TEST(Lumped, Table22SystemGivesTable33OriginalColumns) {
+  LumpedMatrices mats = AssembleLumped(ThesisBTable22());
+  modal::ModalResult r = modal::ComputeModes(mats.K, mats.M, {.num_modes = 5});
+  EXPECT_NEAR(r.omega(3) / (2 * M_PI), 52.44, 0.005);
+  EXPECT_NEAR(r.omega(4) / (2 * M_PI), 64.36, 0.005);
+  const double h1[5] = {1.0000, -0.2410, 0.0259, -0.0079, -0.0205};
+  const double h2[5] = {0.0028, -0.0042, 0.0341, -0.4954, 1.0000};
+  for (int d = 0; d < 5; ++d) {
+    EXPECT_NEAR(r.modes(d, 3) / r.modes(0, 3), h1[d], 0.5e-4 * 1.0001) << "h = 1, dof " << d + 1;
+    EXPECT_NEAR(r.modes(d, 4) / r.modes(4, 4), h2[d], 0.5e-4 * 1.0001) << "h = 2, dof " << d + 1;
+  }
+}
+
 TEST(Beam, ThesisBCantileverMatricesOfEq427) {
   AssembledModel fe = AssembleBeam(ThesisBCantilever());
   Eigen::MatrixXd M0(6, 6), K0(6, 6);
