@@ -1,3 +1,5 @@
+# Benchmarks. *_bench.cc: Google Benchmark targets (make bench prints medians and ratios).
+# *_timing.cc: timed command-line runs with a main of their own (hand-run checks, large models).
 find_package(benchmark REQUIRED)
 file(GLOB EW_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 foreach(src ${EW_BENCH_SOURCES})
@@ -5,4 +7,10 @@ foreach(src ${EW_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ew_engine benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE EW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
+file(GLOB EW_TIMING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_timing.cc)
+foreach(src ${EW_TIMING_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ew_engine)
 endforeach()
