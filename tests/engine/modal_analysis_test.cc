@@ -126,7 +126,7 @@ TEST(ModeOrdering, MacResidualAndPermutation) {
 // Thesis A §6-3 (FINDINGS.md): on 101 × 201 and 201 × 401 meshes, modes 4 ↔ 5 switch between
 // Hy = 27 and 28 %, 2 ↔ 3 between 35 and 36 % and again between 70 and 71 %. 101 × 201 (39 k
 // dofs) is the coarsest mesh with 1 % steps; only the pairs around the switches and two quiet
-// pairs are solved here, the full sweep is `modal_block_bench --sweep`.
+// pairs are solved here, the full sweep is `modal_block_timing --sweep`.
 TEST(ModeOrdering, ModeSwitchesOfSection63On101x201) {
   auto shapes = [](double hy) {
     structure::BlockWithHoleModel m = Block(101, 201, hy);

@@ -1,5 +1,5 @@
 // The Hy sweep of the block with a hole on a coarse mesh (the 101 × 201 switches are checked in
-// modal_analysis_test.cc on the pairs around them; full sweeps: bench/modal_block_bench).
+// modal_analysis_test.cc on the pairs around them; full sweeps: bench/modal_block_timing).
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
