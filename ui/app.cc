@@ -132,6 +132,7 @@ bool App::OpenProjectText(const std::string& text, const std::string& name, cons
     selected_study_ = project_->studies.empty() ? "" : project_->studies.front().name;
     bode_input_ = bode_output_ = 0;
     bode_dirty_ = true;
+    bode_requested_ = false;
     Log(LogLevel::kInfo, "opened " + name + " (" + project_->name + ")");
     ProjectChanged();
     return true;
@@ -180,10 +181,18 @@ void App::StartStudy(const std::string& name) {
   if (!project_) return;
   const StudySpec* spec = project_->FindStudy(name);
   if (!spec) return;
-  for (const auto& j : jobs_)
-    if (j->study_name() == name) return;  // already running
   Log(LogLevel::kInfo, "running study " + name + " (" + spec->type + ")");
-  jobs_.push_back(std::make_unique<StudyJob>(*project_, *spec));
+  StartSpec(*spec);
+}
+
+void App::StartSpec(const StudySpec& spec) {
+  if (fixed_layout_) {  // headless screenshots: deterministic, run inline
+    results_[spec.name] = RunStudy(*project_, spec, {});
+    return;
+  }
+  for (const auto& j : jobs_)
+    if (j->study_name() == spec.name) return;  // already running
+  jobs_.push_back(std::make_unique<StudyJob>(*project_, spec));
 }
 
 void App::PollJobs() {
@@ -375,10 +384,13 @@ void App::ProjectPanel() {
   }
   ImGui::TextWrapped("%s", project_->name.c_str());
   if (!project_->description.empty()) ImGui::TextDisabled("%s", project_->description.c_str());
-  const auto& ss = project_->model.state_space;
+  const auto& model = project_->model;
   ImGui::Separator();
-  ImGui::Text("Model: %s, %ld states, %ld inputs, %ld outputs", project_->model.type.c_str(), ss.states(),
-              ss.inputs(), ss.outputs());
+  if (model.IsStructural())
+    ImGui::Text("Model: %s structure, %ld inputs, %ld outputs", model.type.c_str(), model.inputs(), model.outputs());
+  else
+    ImGui::Text("Model: %s, %ld states, %ld inputs, %ld outputs", model.type.c_str(), model.state_space.states(),
+                model.inputs(), model.outputs());
   ImGui::Separator();
   ImGui::TextUnformatted("Studies");
   if (ImGui::BeginTable("studies", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
@@ -480,11 +492,24 @@ void App::BodeView() {
     }
     return changed;
   };
-  bode_dirty_ |= channel_combo("input", &bode_input_, model.state_space.inputs(), model.input_names, "u");
+  bode_dirty_ |= channel_combo("input", &bode_input_, model.inputs(), model.input_names, "u");
   ImGui::SameLine();
-  bode_dirty_ |= channel_combo("output", &bode_output_, model.state_space.outputs(), model.output_names, "y");
+  bode_dirty_ |= channel_combo("output", &bode_output_, model.outputs(), model.output_names, "y");
   const std::string key = "__bode_view";
-  if (bode_dirty_) {
+  // Large finite-element models take seconds to reduce: computed on request, off the UI thread.
+  const bool large = model.type == "block_with_hole";
+  bool running = false;
+  for (const auto& j : jobs_) running = running || j->study_name() == key;
+  if (large && !ResultOf(key) && !running) {
+    ImGui::SameLine();
+    if (ImGui::Button("Compute")) bode_dirty_ = true, bode_requested_ = true;
+    if (!bode_requested_) {
+      ImGui::TextDisabled("Large finite-element model: press Compute (the modal reduction takes a few seconds).");
+      ImGui::End();
+      return;
+    }
+  }
+  if (bode_dirty_ && !running) {
     StudySpec spec;
     spec.name = key;
     spec.type = "bode";
@@ -494,11 +519,15 @@ void App::BodeView() {
       if (s.type == "bode") { spec.settings = s.settings; break; }
     spec.settings["input"] = bode_input_;
     spec.settings["output"] = bode_output_;
-    results_[key] = RunStudy(*project_, spec, {});
+    StartSpec(spec);
     figure_states_[key].fit = true;
     bode_dirty_ = false;
-    const StudyResult& r = results_[key];
-    if (r.status != StudyStatus::kOk) Log(LogLevel::kError, "Bode view: " + r.message);
+    PollJobs();  // a short job (or the browser build, which runs it inline) is done already
+  }
+  if (running || !ResultOf(key)) {
+    ImGui::TextDisabled("computing...");
+    ImGui::End();
+    return;
   }
   const StudyResult& r = results_[key];
   const double* peak = r.Find("peak_gain_db");

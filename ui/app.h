@@ -118,6 +118,7 @@ class App {
   void AboutWindow();
   void FileDialog();
   void StartStudy(const std::string& name);
+  void StartSpec(const StudySpec& spec);
   void PollJobs();
   void SaveProject(bool save_as);
   void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
@@ -151,6 +152,7 @@ class App {
   ImVec2 export_min_, export_max_;
   int bode_input_ = 0, bode_output_ = 0;
   bool bode_dirty_ = true;
+  bool bode_requested_ = false;  // large models: the user pressed Compute
 };
 
 }  // namespace ew::ui

@@ -15,7 +15,20 @@ namespace {
 
 Model ParseModel(const JsonReader& m) {
   Model model;
-  model.type = m.Required("type").OneOf({"statespace"});
+  model.type = m.Required("type").OneOf({"statespace", "lumped", "beam", "block_with_hole"});
+  if (model.type != "statespace") {
+    model.structure = std::make_shared<const StructuralModel>(ParseStructuralModel(m));
+    auto names = [&](const char* key, long count, std::vector<std::string>& out) {
+      if (auto r = m.Optional(key)) {
+        out = r->StringArray();
+        if ((long)out.size() != count)
+          throw InputError(r->path(), std::to_string(count) + " names", std::to_string(out.size()) + " names");
+      }
+    };
+    names("input_names", StructuralInputs(*model.structure), model.input_names);
+    names("output_names", StructuralOutputs(*model.structure), model.output_names);
+    return model;
+  }
   m.RejectUnknownKeys({"type", "A", "B", "C", "D", "input_names", "output_names", "state_names",
                        "description"});
   lti::StateSpace& ss = model.state_space;
@@ -48,6 +61,25 @@ Model ParseModel(const JsonReader& m) {
 }
 
 }  // namespace
+
+long Model::inputs() const { return structure ? StructuralInputs(*structure) : state_space.inputs(); }
+long Model::outputs() const { return structure ? StructuralOutputs(*structure) : state_space.outputs(); }
+
+const StructuralAnalysis& Model::Analysis() const {
+  if (!structure) throw InputError("model.type", "a structural model (lumped, beam, block_with_hole)", type);
+  std::call_once(cache_->once, [this] {
+    try {
+      cache_->analysis = AnalyzeStructure(*structure);
+      if (!cache_->analysis.modes.ok()) cache_->error = "modal analysis failed: " + cache_->analysis.modes.message;
+    } catch (const std::exception& e) {
+      cache_->error = e.what();
+    }
+  });
+  if (!cache_->error.empty()) throw InputError("model", cache_->error);
+  return cache_->analysis;
+}
+
+const lti::StateSpace& Model::System() const { return structure ? Analysis().state_space : state_space; }
 
 const StudySpec* Project::FindStudy(const std::string& n) const {
   for (const auto& s : studies)

@@ -1,19 +1,43 @@
 // Project files (docs/schema.md): {"eigenwork": 1, "name", "description", "model", "studies"}.
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "io/json_reader.h"
+#include "io/structural_model.h"
 #include "lti/state_space.h"
 
 namespace ew::io {
 
 /// The model of a project. Every model type produces, among others, a state-space model.
+/// Structural models are assembled and solved on first use (System() / Analysis()), not at
+/// load, so opening a large finite-element project is instant; the result is cached and shared
+/// by copies of the project.
 struct Model {
-  std::string type;  // "statespace"
-  lti::StateSpace state_space;
+  std::string type;               // "statespace", "lumped", "beam", "block_with_hole"
+  lti::StateSpace state_space;    // type "statespace" only; use System()
+  std::shared_ptr<const StructuralModel> structure;  // structural types
   std::vector<std::string> input_names, output_names, state_names;
+
+  bool IsStructural() const { return structure != nullptr; }
+  long inputs() const;
+  long outputs() const;
+  /// The state-space model (structural types: modal reduction, computed once). Throws
+  /// ew::InputError when a structural model cannot be reduced (the solver's message).
+  const lti::StateSpace& System() const;
+  /// Structural types only (throws InputError otherwise).
+  const StructuralAnalysis& Analysis() const;
+
+ private:
+  struct Cache {
+    std::once_flag once;
+    StructuralAnalysis analysis;
+    std::string error;
+  };
+  std::shared_ptr<Cache> cache_ = std::make_shared<Cache>();
 };
 
 /// A published value a study quantity is checked against (docs/validation.md is built from them).

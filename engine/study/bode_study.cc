@@ -28,8 +28,8 @@ long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::st
 BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   BodeSettings b;
   const auto& m = p.model;
-  if (auto r = s.Optional("input")) b.input = ChannelIndex(*r, m.state_space.inputs(), m.input_names, "inputs");
-  if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.state_space.outputs(), m.output_names, "outputs");
+  if (auto r = s.Optional("input")) b.input = ChannelIndex(*r, m.inputs(), m.input_names, "inputs");
+  if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.outputs(), m.output_names, "outputs");
   auto lo = s.Optional("w_min"), hi = s.Optional("w_max");
   if (lo.has_value() != hi.has_value())
     (lo ? *lo : *hi).FailMessage("give both w_min and w_max, or neither (automatic range)");
@@ -45,7 +45,7 @@ BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   BodeSettings b = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
-  const lti::StateSpace& sys = p.model.state_space;
+  const lti::StateSpace& sys = p.model.System();
   if (b.w_min == 0) std::tie(b.w_min, b.w_max) = lti::DefaultFrequencyRange(sys);
   control.Report(0.1, "frequency grid");
   std::vector<double> w = lti::AdaptiveFrequencyGrid(sys, b.w_min, b.w_max, b.points);

@@ -5,6 +5,7 @@
 
 namespace ew {
 
-StudyType BodeStudyType();  // study/bode_study.cc
+StudyType BodeStudyType();   // study/bode_study.cc
+StudyType ModalStudyType();  // study/modal_study.cc
 
 }  // namespace ew

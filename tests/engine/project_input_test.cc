@@ -73,6 +73,9 @@ void ForEachLeaf(io::Json& j, const std::function<void(io::Json&)>& visit) {
 void ExpectParsesOrReports(const std::string& text, const std::string& what) {
   try {
     io::Project p = io::ParseProject(text, what);
+    // The full finite-element mesh takes seconds per solve: its damaged variants are only parsed
+    // (the parse is where bad input must be caught); all other models also run every study.
+    if (p.model.type == "block_with_hole") return;
     for (const auto& s : p.studies) {
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;

@@ -1,0 +1,76 @@
+// Study "modal": mass, eigenfrequencies and residuals of a structural model (thesis A ch. 3, 6;
+// thesis B §4.3, §7.4), with the modal state-space model it implies.
+#include <cmath>
+
+#include "study/registry.h"
+
+namespace ew {
+
+namespace {
+
+StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
+  StudyResult r;
+  if (!p.model.IsStructural()) {
+    r.status = StudyStatus::kError;
+    r.message = "study type \"modal\" needs a structural model (lumped, beam or block_with_hole), got \"" +
+                p.model.type + "\"";
+    return r;
+  }
+  control.Report(0.05, "assembly and eigen-solve");
+  const io::StructuralAnalysis& a = p.model.Analysis();  // throws InputError on solver failure
+  const modal::ModalResult& m = a.modes;
+  r.Set("mass_kg", a.mass_kg);
+  r.Set("free_dofs", (double)a.free_dofs);
+  for (long i = 0; i < m.omega.size(); ++i) r.Set("omega_" + std::to_string(i + 1), m.omega(i));
+  r.Set("residual_max", m.residual_max);
+  r.Set("rigid_body_modes", (double)m.rigid_body_modes);
+  r.log.push_back("modal analysis (" + m.method + "): " + std::to_string(m.omega.size()) + " modes of " +
+                  std::to_string(a.free_dofs) + " dofs, factorization " + std::to_string(m.factorization_seconds) +
+                  " s, eigen-solve " + std::to_string(m.solve_seconds) + " s");
+
+  Table t;
+  t.columns = {"mode", "omega_rad_s", "frequency_hz", "relative_residual"};
+  for (long i = 0; i < m.omega.size(); ++i)
+    t.rows.push_back({i + 1, m.omega(i), m.omega(i) / (2 * M_PI), m.relative_residuals(i)});
+  r.tables.emplace_back("modes", std::move(t));
+
+  Figure fig;
+  fig.name = "frequencies";
+  fig.title = "Eigenfrequencies: " + p.name;
+  Panel panel;
+  panel.x_label = "Mode";
+  panel.y_label = "Frequency [Hz]";
+  panel.legend = false;
+  Series s;
+  s.label = "f";
+  s.kind = SeriesKind::kLineMarkers;
+  for (long i = 0; i < m.omega.size(); ++i) {
+    s.x.push_back((double)(i + 1));
+    s.y.push_back(m.omega(i) / (2 * M_PI));
+  }
+  panel.x_limits = std::make_pair(0.5, m.omega.size() + 0.5);
+  panel.series.push_back(std::move(s));
+  fig.panels.push_back(std::move(panel));
+  r.figures.push_back(std::move(fig));
+  control.Report(1.0, "done");
+  return r;
+}
+
+}  // namespace
+
+StudyType ModalStudyType() {
+  StudyType t;
+  t.type = "modal";
+  t.description = "Mass, lowest eigenfrequencies and residuals of a structural model";
+  t.figures = {"frequencies"};
+  t.settings_keys = {};
+  t.validate = [](const io::Project& p, const io::JsonReader& s) {
+    if (!p.model.IsStructural())
+      throw InputError(s.path(), "a project whose model is structural (lumped, beam, block_with_hole) for a modal study",
+                       "model type \"" + p.model.type + "\"");
+  };
+  t.run = Run;
+  return t;
+}
+
+}  // namespace ew
