@@ -35,9 +35,31 @@ StudyJob::~StudyJob() {
 void StudyJob::Run() {
   RunControl control;
   control.cancel = &cancel_;
-  control.progress = [this](double f, const std::string&) { progress_.store(f); };
+  control.progress = [this](double f, const std::string& what) {
+    progress_.store(f);
+    std::lock_guard<std::mutex> lock(mutex_);
+    stage_ = what;
+  };
+  control.iteration = [this](int it, double cost, double infeas) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    it_.push_back(it);
+    cost_.push_back(cost);
+    infeas_.push_back(std::max(infeas, 1e-16));
+  };
   result_ = RunStudy(project_, spec_, control);
   done_.store(true);
+}
+
+std::string StudyJob::Stage() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stage_;
+}
+
+void StudyJob::CopyIterations(std::vector<double>& it, std::vector<double>& cost, std::vector<double>& infeas) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  it = it_;
+  cost = cost_;
+  infeas = infeas_;
 }
 
 StudyResult StudyJob::TakeResult() {
@@ -200,9 +222,21 @@ void App::PollJobs() {
     if (!jobs_[i]->Done()) { ++i; continue; }
     StudyResult r = jobs_[i]->TakeResult();
     std::string name = jobs_[i]->study_name();
+    {
+      SolverHistory h;
+      jobs_[i]->CopyIterations(h.it, h.cost, h.infeas);
+      if (!h.it.empty()) {
+        h.study = name;
+        h.status = ToString(r.status);
+        last_solve_ = std::move(h);
+      }
+    }
     jobs_.erase(jobs_.begin() + i);
     for (const auto& line : r.log) Log(LogLevel::kInfo, name + ": " + line);
-    if (r.status == StudyStatus::kOk) {
+    const bool internal = name.rfind("__", 0) == 0;  // the views' own studies
+    if (r.status == StudyStatus::kOk && internal) {
+      // no log line for routine view updates
+    } else if (r.status == StudyStatus::kOk) {
       char buf[64];
       std::snprintf(buf, sizeof buf, " (%.3f s)", r.wall_seconds);
       Log(LogLevel::kInfo, "study " + name + " finished" + buf);
@@ -307,6 +341,7 @@ void App::Frame() {
     ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.85f, (H - log_h) * 0.85f), ImGuiCond_FirstUseEver);
     ResultsView();
   }
+  if (show_solver_ && !fixed_layout_) SolverPanel();
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
   FileDialog();
@@ -358,6 +393,7 @@ void App::MenuBar() {
     ImGui::MenuItem("Bode plot", nullptr, &show_bode_);
     ImGui::MenuItem("Study results", nullptr, &show_results_);
     ImGui::MenuItem("Log", nullptr, &show_log_);
+    ImGui::MenuItem("Solver progress", nullptr, &show_solver_);
     ImGui::Separator();
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
     ImGui::EndMenu();
@@ -600,6 +636,53 @@ void App::ResultsView() {
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+// Live view of running studies: progress, stage, solver iterations (cost and infeasibility) and
+// cancel. Shown only while something runs or a solver history exists.
+void App::SolverPanel() {
+  if (jobs_.empty() && last_solve_.it.empty()) return;
+  ImGui::SetNextWindowSize(ImVec2(460 * options_.ui_scale, 380 * options_.ui_scale), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Solver progress", &show_solver_)) { ImGui::End(); return; }
+  SolverHistory live;
+  for (const auto& j : jobs_) {
+    ImGui::PushID(j->study_name().c_str());
+    ImGui::Text("%s (%s)", j->study_name().c_str(), j->study_type().c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) {
+      j->Cancel();
+      Log(LogLevel::kWarning, "cancel requested for " + j->study_name());
+    }
+    ImGui::ProgressBar((float)j->Progress(), ImVec2(-1, 0), j->Stage().c_str());
+    if (live.it.empty()) {
+      j->CopyIterations(live.it, live.cost, live.infeas);
+      live.study = j->study_name();
+      live.status = "running";
+    }
+    ImGui::PopID();
+  }
+  const SolverHistory& h = live.it.empty() ? last_solve_ : live;
+  if (!h.it.empty()) {
+    ImGui::Text("%s: %s, %zu iterations, cost %.10g, infeasibility %.3g", h.study.c_str(), h.status.c_str(),
+                h.it.size(), h.cost.back(), h.infeas.back());
+    float ph = std::max(80.0f, (ImGui::GetContentRegionAvail().y - ImGui::GetStyle().ItemSpacing.y) * 0.5f);
+    if (plot::BeginPlot("##solver_cost", ImVec2(-1, ph))) {
+      plot::SetupAxis(plot::Axis::kY, "cost");
+      plot::SetupFit();
+      plot::PlotLine("cost", h.it.data(), h.cost.data(), (int)h.it.size());
+      plot::EndPlot();
+    }
+    if (plot::BeginPlot("##solver_infeas", ImVec2(-1, ph))) {
+      plot::SetupAxis(plot::Axis::kX, "iteration");
+      plot::SetupAxis(plot::Axis::kY, "infeasibility", plot::Scale::kLog10);
+      plot::SetupFit();
+      plot::ItemSpec spec;
+      spec.color = 3;
+      plot::PlotLine("infeasibility", h.it.data(), h.infeas.data(), (int)h.it.size(), spec);
+      plot::EndPlot();
+    }
   }
   ImGui::End();
 }

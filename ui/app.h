@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -38,6 +39,10 @@ class StudyJob {
   void Cancel() { cancel_.store(true); }
   StudyResult TakeResult();
   const std::string& study_name() const { return spec_.name; }
+  const std::string& study_type() const { return spec_.type; }
+  std::string Stage() const;
+  /// Solver iterations so far (iteration, cost, infeasibility), copied under the job's lock.
+  void CopyIterations(std::vector<double>& it, std::vector<double>& cost, std::vector<double>& infeas) const;
 
  private:
   void Run();
@@ -45,6 +50,9 @@ class StudyJob {
   StudySpec spec_;
   std::atomic<bool> done_{false}, cancel_{false};
   std::atomic<double> progress_{0.0};
+  mutable std::mutex mutex_;  // guards stage_ and the iteration history
+  std::string stage_;
+  std::vector<double> it_, cost_, infeas_;
   StudyResult result_;
   std::thread thread_;
 };
@@ -116,6 +124,7 @@ class App {
   void BodeView();
   void ResultsView();
   void AboutWindow();
+  void SolverPanel();
   void FileDialog();
   void StartStudy(const std::string& name);
   void StartSpec(const StudySpec& spec);
@@ -143,7 +152,12 @@ class App {
   // windows
   bool show_project_ = true, show_log_ = true, show_bode_ = true;
   bool show_results_ = false;  // opens when a study is run
-  bool show_about_ = false, show_demo_ = false;
+  bool show_about_ = false, show_demo_ = false, show_solver_ = true;
+  // The solver panel keeps the history of the last finished job.
+  struct SolverHistory {
+    std::string study, status;
+    std::vector<double> it, cost, infeas;
+  } last_solve_;
   bool fixed_layout_ = false;
   // native file dialog
   enum class DialogMode { kNone, kOpen, kSaveAs, kExport } dialog_ = DialogMode::kNone;

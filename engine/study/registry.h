@@ -7,5 +7,7 @@ namespace ew {
 
 StudyType BodeStudyType();   // study/bode_study.cc
 StudyType ModalStudyType();  // study/modal_study.cc
+StudyType ModalSweepStudyType();  // study/modal_sweep_study.cc
+StudyType OptimizationStudyType();  // study/optimization_study.cc
 
 }  // namespace ew

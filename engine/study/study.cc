@@ -80,6 +80,8 @@ const std::vector<StudyType>& StudyTypes() {
     std::vector<StudyType> t;
     t.push_back(BodeStudyType());
     t.push_back(ModalStudyType());
+    t.push_back(ModalSweepStudyType());
+    t.push_back(OptimizationStudyType());
     return t;
   }();
   return types;

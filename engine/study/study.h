@@ -54,10 +54,15 @@ struct StudyResult {
 /// Progress reporting and cooperative cancellation for long studies.
 struct RunControl {
   std::function<void(double fraction, const std::string& what)> progress;  // may be empty
+  /// Per solver iteration (cost, infeasibility), for the UI's live solver panel; may be empty.
+  std::function<void(int iteration, double cost, double infeasibility)> iteration;
   const std::atomic<bool>* cancel = nullptr;
   bool Cancelled() const { return cancel && cancel->load(); }
   void Report(double fraction, const std::string& what) const {
     if (progress) progress(fraction, what);
+  }
+  void ReportIteration(int it, double cost, double infeasibility) const {
+    if (iteration) iteration(it, cost, infeasibility);
   }
 };
 

@@ -1,4 +1,4 @@
-// Every backend runs every reference problem it supports (optim_fixtures.h); the ones it does not
+// Every backend runs every reference problem it supports (engine/optim/reference_problems.h); the ones it does not
 // support must say why.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "optim/csdp_solver.h"
 #include "optim/ipopt_solver.h"
 #include "optim/nlopt_solver.h"
-#include "optim_fixtures.h"
+#include "optim/reference_problems.h"
 
 namespace ew::optim {
 namespace {

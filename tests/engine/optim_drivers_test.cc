@@ -11,7 +11,7 @@
 #include "optim/homotopy.h"
 #include "optim/mccormick.h"
 #include "optim/multi_start.h"
-#include "optim_fixtures.h"
+#include "optim/reference_problems.h"
 
 namespace ew::optim {
 namespace {

@@ -9,7 +9,7 @@
 #include "optim/derivatives.h"
 #include "optim/ipopt_solver.h"
 #include "optim/nlopt_solver.h"
-#include "optim_fixtures.h"
+#include "optim/reference_problems.h"
 
 namespace ew::optim {
 namespace {

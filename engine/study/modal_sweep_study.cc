@@ -1,0 +1,137 @@
+// Study "modal_sweep": eigenfrequencies of the block with a hole along the hole height Hy, with
+// the thesis's shape ordering of the lowest modes and the mode switches (thesis A §6-3,
+// figure 6-3).
+#include <cmath>
+
+#include "modal/block_sweep.h"
+#include "study/registry.h"
+
+namespace ew {
+
+namespace {
+
+struct SweepSettings {
+  double from = 5, to = 85, step = 1;
+  int keep_modes = 4, track_modes = 6;
+  int nx = 0, ny = 0;  // 0: the model's mesh
+};
+
+SweepSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
+  if (p.model.type != "block_with_hole")
+    throw InputError(s.path(), "a project whose model is a block_with_hole for a modal_sweep",
+                     "model type \"" + p.model.type + "\"");
+  SweepSettings w;
+  if (auto v = s.Optional("hy_from")) w.from = v->NumberInRange(0.0, 100.0);
+  if (auto v = s.Optional("hy_to")) w.to = v->NumberInRange(0.0, 100.0);
+  if (auto v = s.Optional("hy_step")) w.step = v->PositiveNumber();
+  if (w.to < w.from) s.Required("hy_to").Fail("a value >= hy_from");
+  if ((w.to - w.from) / w.step > 1000) s.Required("hy_step").Fail("a step giving at most 1000 samples");
+  if (auto v = s.Optional("keep_modes")) w.keep_modes = (int)v->IntegerInRange(1, 50);
+  if (auto v = s.Optional("track_modes")) w.track_modes = (int)v->IntegerInRange(1, 60);
+  if (w.track_modes < w.keep_modes) s.Required("track_modes").Fail("at least keep_modes");
+  if (auto v = s.Optional("mesh")) {
+    Eigen::VectorXd m = v->Vector(2);
+    w.nx = (int)m[0];
+    w.ny = (int)m[1];
+    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
+      v->Fail("[nx, ny] with odd integers >= 3");
+  }
+  return w;
+}
+
+StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
+  SweepSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
+  const io::StructuralModel& sm = *p.model.structure;
+  modal::BlockSweepOptions o;
+  o.base = std::get<structure::BlockWithHoleSpec>(sm.spec);
+  if (w.nx) { o.base.nx = w.nx; o.base.ny = w.ny; }
+  for (int i = 0;; ++i) {
+    double hy = w.from + i * w.step;
+    if (hy > w.to + 1e-9) break;
+    o.hy_percent.push_back(std::round(hy * 1e6) / 1e6);
+  }
+  o.keep_modes = w.keep_modes;
+  o.track_modes = w.track_modes;
+  o.modal = sm.modal.solver;
+  if (std::string why = o.Validate(); !why.empty()) throw InputError(spec.path + ".settings", why);
+  control.Report(0.02, "sweep of " + std::to_string(o.hy_percent.size()) + " samples");
+  modal::BlockSweepResult s = modal::SweepBlockWithHole(o);
+  StudyResult r;
+  if (!s.ok()) {
+    r.status = StudyStatus::kError;
+    r.message = "modal sweep failed: " + s.message;
+    return r;
+  }
+  int kept_switches = 0;
+  Table sw;
+  sw.columns = {"hy_before_percent", "hy_after_percent", "mode_a", "mode_b", "mac", "within_kept_modes"};
+  for (const auto& x : s.switches) {
+    bool kept = x.mode_a < w.keep_modes && x.mode_b < w.keep_modes;
+    kept_switches += kept;
+    sw.rows.push_back({s.hy_percent[x.sample], s.hy_percent[x.sample + 1], x.mode_a + 1, x.mode_b + 1, x.mac,
+                       kept ? 1 : 0});
+  }
+  r.Set("mode_switches", kept_switches);
+  r.Set("mode_switches_tracked", (double)s.switches.size());
+  r.Set("samples", (double)s.hy_percent.size());
+  r.Set("residual_max", s.residual_max);
+  r.Set("sweep_seconds", s.seconds);
+  int k = 0;
+  for (const auto& x : s.switches) {
+    if (!(x.mode_a < w.keep_modes && x.mode_b < w.keep_modes)) continue;
+    ++k;
+    r.Set("switch_" + std::to_string(k) + "_hy_after_percent", s.hy_percent[x.sample + 1]);
+  }
+  Table freq;
+  freq.columns = {"hy_percent", "mass_kg"};
+  for (int m = 0; m < w.track_modes; ++m) freq.columns.push_back("f" + std::to_string(m + 1) + "_hz");
+  for (size_t i = 0; i < s.hy_percent.size(); ++i) {
+    std::vector<io::Json> row = {s.hy_percent[i], s.mass[i]};
+    for (long m = 0; m < s.modes[i].omega.size(); ++m) row.push_back(s.modes[i].omega(m) / (2 * M_PI));
+    freq.rows.push_back(std::move(row));
+  }
+  r.tables.emplace_back("frequencies", std::move(freq));
+  r.tables.emplace_back("mode_switches", std::move(sw));
+
+  Figure fig;
+  fig.name = "frequencies";
+  fig.title = "Eigenfrequencies along the hole height (thesis A figure 6-3)";
+  Panel panel;
+  panel.x_label = "Hy [% of Ly]";
+  panel.y_label = "Frequency [Hz]";
+  for (int m = 1; m < w.track_modes; ++m) {  // mode 0 is the rigid-body mode
+    Series ser;
+    ser.label = "mode " + std::to_string(m + 1);
+    ser.kind = SeriesKind::kLineMarkers;
+    for (size_t i = 0; i < s.hy_percent.size(); ++i) {
+      if (m >= s.modes[i].omega.size()) continue;
+      ser.x.push_back(s.hy_percent[i]);
+      ser.y.push_back(s.modes[i].omega(m) / (2 * M_PI));
+    }
+    if (m >= w.keep_modes) ser.style = LineStyle::kDashed;
+    panel.series.push_back(std::move(ser));
+  }
+  for (const auto& x : s.switches)
+    if (x.mode_a < w.keep_modes && x.mode_b < w.keep_modes)
+      panel.marker_lines.push_back({0.5 * (s.hy_percent[x.sample] + s.hy_percent[x.sample + 1]),
+                                    "mode switch", 7});
+  fig.panels.push_back(std::move(panel));
+  r.figures.push_back(std::move(fig));
+  control.Report(1.0, "done");
+  return r;
+}
+
+}  // namespace
+
+StudyType ModalSweepStudyType() {
+  StudyType t;
+  t.type = "modal_sweep";
+  t.description = "Eigenfrequencies of the block with a hole along Hy, shape ordering and mode switches";
+  t.figures = {"frequencies"};
+  t.settings_keys = {"hy_from", "hy_to", "hy_step", "keep_modes", "track_modes", "mesh"};
+  t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
+  t.run = Run;
+  return t;
+}
+
+}  // namespace ew
