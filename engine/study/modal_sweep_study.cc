@@ -1,6 +1,7 @@
 // Study "modal_sweep": eigenfrequencies of the block with a hole along the hole height Hy, with
 // the thesis's shape ordering of the lowest modes and the mode switches (thesis A §6-3,
 // figure 6-3).
+#include <algorithm>
 #include <cmath>
 
 #include "modal/block_sweep.h"
@@ -65,8 +66,12 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   int kept_switches = 0;
   Table sw;
   sw.columns = {"hy_before_percent", "hy_after_percent", "mode_a", "mode_b", "mac", "within_kept_modes"};
+  // A switch counts when it involves a kept mode; one partner may come from above the kept set
+  // (thesis A §6-3: modes 4 and 5 at 27 -> 28 % with 4 modes kept). Switches among the extra
+  // tracked modes only are listed but not counted.
+  auto involves_kept = [&](const modal::ModeSwitch& x) { return std::min(x.mode_a, x.mode_b) < w.keep_modes; };
   for (const auto& x : s.switches) {
-    bool kept = x.mode_a < w.keep_modes && x.mode_b < w.keep_modes;
+    bool kept = involves_kept(x);
     kept_switches += kept;
     sw.rows.push_back({s.hy_percent[x.sample], s.hy_percent[x.sample + 1], x.mode_a + 1, x.mode_b + 1, x.mac,
                        kept ? 1 : 0});
@@ -78,7 +83,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   r.Set("sweep_seconds", s.seconds);
   int k = 0;
   for (const auto& x : s.switches) {
-    if (!(x.mode_a < w.keep_modes && x.mode_b < w.keep_modes)) continue;
+    if (!involves_kept(x)) continue;
     ++k;
     r.Set("switch_" + std::to_string(k) + "_hy_after_percent", s.hy_percent[x.sample + 1]);
   }
@@ -112,7 +117,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
     panel.series.push_back(std::move(ser));
   }
   for (const auto& x : s.switches)
-    if (x.mode_a < w.keep_modes && x.mode_b < w.keep_modes)
+    if (involves_kept(x))
       panel.marker_lines.push_back({0.5 * (s.hy_percent[x.sample] + s.hy_percent[x.sample + 1]),
                                     "mode switch", 7});
   fig.panels.push_back(std::move(panel));

@@ -108,7 +108,7 @@ async function clickItem(page, name, { hoverOnly = false } = {}) {
 }
 
 test('workbench loads, menus work, bad input is reported, project survives reload', async () => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   const page = await context.newPage();
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
@@ -133,6 +133,24 @@ test('workbench loads, menus work, bad input is reported, project survives reloa
   await clickItem(page, 'Help>About eigenwork');
   st = await status(page);
   assert.ok(st.windows.includes('About eigenwork'), st.windows.join(', '));
+
+  // Export PNG of the Bode view arrives as a download of a real PNG image.
+  const [png] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }),
+                                   clickItem(page, 'Bode plot>Export PNG')]);
+  assert.strictEqual(png.suggestedFilename(), 'bode_view_bode.png');
+  const pngPath = path.join(artifacts, 'exported_bode.png');
+  await png.saveAs(pngPath);
+  const exported = decodePng(fs.readFileSync(pngPath));
+  assert.ok(exported.width > 300 && exported.height > 200, `exported ${exported.width}x${exported.height}`);
+  assert.ok(distinctColours(exported) > 10);
+
+  // File > Save (download) offers the project as JSON that parses back.
+  await clickItem(page, 'File');
+  const [json] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }),
+                                    clickItem(page, 'File>Save')]);
+  const saved = JSON.parse(fs.readFileSync(await json.path(), 'utf8'));
+  assert.strictEqual(saved.eigenwork, 1);
+  assert.strictEqual(saved.name, 'Two-mode flexible structure');
 
   // The canvas shows a real picture (menu, panels, the Bode plot), not a uniform colour.
   const shot = await page.screenshot({ path: path.join(artifacts, 'workbench.png') });

@@ -1,0 +1,80 @@
+// The example projects reproduce their published references: every study of the small examples
+// runs, and each "validation" entry of the project file (the thesis value with its tolerance)
+// passes. The full-mesh block studies run in `make validate` (seconds to minutes); here their
+// plumbing runs on a coarse mesh.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/project.h"
+#include "study/study.h"
+
+namespace ew {
+namespace {
+
+const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+
+void ExpectAllReferencesReproduced(const std::string& file) {
+  io::Project p = io::LoadProjectFile(kExamples + file);
+  for (const auto& s : p.studies) {
+    StudyResult r = RunStudy(p, s, {});
+    // A backend compiled out of this build (Ipopt, CSDP in WASM) is an honest error, not a pass.
+    if (r.status == StudyStatus::kError && r.message.find("not available in this build") != std::string::npos) continue;
+    ASSERT_EQ(r.status, StudyStatus::kOk) << file << " / " << s.name << ": " << r.message;
+    ASSERT_EQ(r.checks.size(), s.references.size());
+    for (const auto& c : r.checks)
+      EXPECT_TRUE(c.pass) << file << " / " << s.name << " / " << c.reference.quantity << ": " << c.value
+                          << " vs " << c.reference.value << " ± " << c.reference.tolerance << " ("
+                          << c.reference.source << ")";
+  }
+}
+
+TEST(ExampleStudies, TwoMassSystem) { ExpectAllReferencesReproduced("two_mass.json"); }
+TEST(ExampleStudies, ThreeElementCantileverTable42) { ExpectAllReferencesReproduced("cantilever_3el.json"); }
+TEST(ExampleStudies, FiveDofChainTable72) { ExpectAllReferencesReproduced("five_dof.json"); }
+TEST(ExampleStudies, StateSpaceBode) { ExpectAllReferencesReproduced("statespace_bode.json"); }
+TEST(ExampleStudies, OptimizationReferenceProblems) { ExpectAllReferencesReproduced("optimization_reference.json"); }
+
+TEST(ExampleStudies, BlockStudiesRunOnACoarseMesh) {
+  // The example's model on a 21 x 41 mesh: the same code path as the full mesh, in milliseconds.
+  std::string text = io::ReadTextFile(kExamples + "block_with_hole.json");
+  io::Json doc = io::Json::parse(text);
+  doc["model"]["block"]["nx"] = 21;
+  doc["model"]["block"]["ny"] = 41;
+  doc["studies"][1]["settings"]["mesh"] = {21, 41};
+  doc["studies"][1]["settings"]["hy_from"] = 10;
+  doc["studies"][1]["settings"]["hy_to"] = 40;
+  doc["studies"][1]["settings"]["hy_step"] = 10;
+  io::Project p = io::ParseProject(doc.dump(), "coarse block");
+  StudyResult modal = RunStudy(p, *p.FindStudy("modal"), {});
+  ASSERT_EQ(modal.status, StudyStatus::kOk) << modal.message;
+  EXPECT_NEAR(*modal.Find("mass_kg"), 737.1, 0.5);  // the mass does not depend on the mesh
+  EXPECT_NEAR(*modal.Find("omega_1"), 0.0, 1e-3);   // rigid-body mode in x
+  EXPECT_GT(*modal.Find("omega_2"), 1e4);
+  EXPECT_LT(*modal.Find("residual_max"), 1e-9);
+  StudyResult sweep = RunStudy(p, *p.FindStudy("modal_sweep"), {});
+  ASSERT_EQ(sweep.status, StudyStatus::kOk) << sweep.message;
+  EXPECT_EQ(*sweep.Find("samples"), 4.0);
+  ASSERT_EQ(sweep.tables.size(), 2u);
+  EXPECT_EQ(sweep.tables[0].second.rows.size(), 4u);
+  // The counted switches are the table rows flagged as involving a kept mode.
+  int flagged = 0;
+  for (const auto& row : sweep.tables[1].second.rows) flagged += row.back().get<int>();
+  EXPECT_EQ(*sweep.Find("mode_switches"), flagged);
+}
+
+TEST(ExampleStudies, ModalSweepRejectsAHoleOffTheGrid) {
+  std::string text = io::ReadTextFile(kExamples + "block_with_hole.json");
+  io::Json doc = io::Json::parse(text);
+  doc["studies"][1]["settings"]["mesh"] = {21, 40};
+  try {
+    io::ParseProject(doc.dump(), "bad mesh");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("studies[1].settings.mesh: expected [nx, ny] with odd integers"),
+              std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ew
