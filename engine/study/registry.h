@@ -6,5 +6,6 @@
 namespace ew {
 
 StudyType BodeStudyType();  // study/bode_study.cc
+StudyType LoopAnalysisStudyType();  // study/loop_study.cc
 
 }  // namespace ew

@@ -79,6 +79,7 @@ const std::vector<StudyType>& StudyTypes() {
   static const std::vector<StudyType> types = [] {
     std::vector<StudyType> t;
     t.push_back(BodeStudyType());
+    t.push_back(LoopAnalysisStudyType());
     return t;
   }();
   return types;
