@@ -14,17 +14,6 @@ struct BodeSettings {
   int points = 400;
 };
 
-long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::string>& names,
-                  const char* what) {
-  if (r.value().is_string()) {
-    std::string s = r.String();
-    for (long i = 0; i < (long)names.size(); ++i)
-      if (names[i] == s) return i;
-    r.Fail(std::string("the name of one of the model's ") + what);
-  }
-  return (long)r.IntegerInRange(0, count - 1);
-}
-
 BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   BodeSettings b;
   const auto& m = p.model;

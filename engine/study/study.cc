@@ -75,6 +75,16 @@ io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const
   return j;
 }
 
+long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::string>& names, const char* what) {
+  if (r.value().is_string()) {
+    std::string s = r.String();
+    for (long i = 0; i < (long)names.size(); ++i)
+      if (names[i] == s) return i;
+    r.Fail(std::string("the name of one of the model's ") + what);
+  }
+  return (long)r.IntegerInRange(0, count - 1);
+}
+
 const std::vector<StudyType>& StudyTypes() {
   static const std::vector<StudyType> types = [] {
     std::vector<StudyType> t;
@@ -82,6 +92,7 @@ const std::vector<StudyType>& StudyTypes() {
     t.push_back(ModalStudyType());
     t.push_back(ModalSweepStudyType());
     t.push_back(OptimizationStudyType());
+    t.push_back(LoopAnalysisStudyType());
     return t;
   }();
   return types;
