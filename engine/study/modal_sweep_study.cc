@@ -119,7 +119,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   for (const auto& x : s.switches)
     if (involves_kept(x))
       panel.marker_lines.push_back({0.5 * (s.hy_percent[x.sample] + s.hy_percent[x.sample + 1]),
-                                    "mode switch", 7});
+                                    panel.marker_lines.empty() ? "mode switch" : "", 7});
   fig.panels.push_back(std::move(panel));
   r.figures.push_back(std::move(fig));
   control.Report(1.0, "done");
