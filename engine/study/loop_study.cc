@@ -130,7 +130,7 @@ Figure OpenLoopFigure(const lti::StateSpace& L, const lti::MarginsResult& mg, do
   ph.series.push_back(HorizontalLine("-180 deg", w.front(), w.back(), minus180));
   ph.x_label = "Frequency [rad/s]";
   ph.marker_lines = mag.marker_lines;
-  mag.legend = ph.legend = false;
+  ph.legend = false;  // the magnitude panel's legend names the crossovers
   fig.panels = {std::move(mag), std::move(ph)};
   return fig;
 }

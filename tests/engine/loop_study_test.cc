@@ -52,8 +52,10 @@ TEST(LoopStudy, ReproducesTable5_1TrueModel) {
   EXPECT_LT(Get(r, "wc_gain_rad_s"), Get(r, "wc_phase_rad_s"));
   // The peak of |Wp S| is at the flexible mode (ω2 ≈ 42.7 rad/s, closed loop ≈ 40 rad/s).
   EXPECT_NEAR(Get(r, "hinf_WpS_frequency_rad_s"), 40.1, 0.5);
-  // Delay margin: the smallest PM/ω over the crossovers, here the first one.
-  EXPECT_LE(Get(r, "delay_margin_s"), Get(r, "pm_deg") * M_PI / 180 / Get(r, "wc_gain_rad_s") + 1e-12);
+  // Delay margin: the smallest PM/ω over the crossovers; here the third one (43.8 rad/s,
+  // PM 203.6°) is smaller than the first's PM/ω = 0.0918 s.
+  EXPECT_LT(Get(r, "delay_margin_s"), Get(r, "pm_deg") * M_PI / 180 / Get(r, "wc_gain_rad_s"));
+  EXPECT_NEAR(Get(r, "delay_margin_s"), 0.0811, 1e-4);
   EXPECT_GT(Get(r, "rise_time_s"), 0.0);
   EXPECT_GE(Get(r, "overshoot_pct"), 0.0);
   EXPECT_GT(Get(r, "settling_time_s"), Get(r, "rise_time_s"));
