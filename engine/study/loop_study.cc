@@ -26,10 +26,10 @@ constexpr int kBodePoints = 400;
 
 struct LoopSettings {
   long input = 0, output = 0;
-  double kp = 0, omega_c = 0;               // controller, thesis A eq. (2-1)
-  double omega_b = 0, A = 0.001, M = 2.0;   // weight, thesis A eq. (2-8); defaults of §5-1
-  double w_min = 0, w_max = 0;              // figures' frequency range; 0: automatic
-  double t_final = 0;                       // s; 0: automatic from the closed-loop poles
+  double kp = 0, omega_c = 0;              // controller, thesis A eq. (2-1)
+  double omega_b = 0, A = 0.001, M = 2.0;  // weight, thesis A eq. (2-8); defaults of §5-1
+  double w_min = 0, w_max = 0;             // figures' frequency range; 0: automatic
+  double t_final = 0;                      // s; 0: automatic from the closed-loop poles
 };
 
 long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::string>& names,
@@ -46,8 +46,10 @@ long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::st
 LoopSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   LoopSettings b;
   const auto& m = p.model;
-  if (auto r = s.Optional("input")) b.input = ChannelIndex(*r, m.state_space.inputs(), m.input_names, "inputs");
-  if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.state_space.outputs(), m.output_names, "outputs");
+  if (auto r = s.Optional("input"))
+    b.input = ChannelIndex(*r, m.state_space.inputs(), m.input_names, "inputs");
+  if (auto r = s.Optional("output"))
+    b.output = ChannelIndex(*r, m.state_space.outputs(), m.output_names, "outputs");
 
   io::JsonReader c = s.Required("controller");
   if (!c.IsObject()) c.Fail("an object {\"type\": \"lead_rolloff\", \"Kp\", \"omega_c\"}");
@@ -86,9 +88,9 @@ double AutomaticFinalTime(const Eigen::VectorXcd& poles, double wc) {
   return std::clamp(8.0 / slowest, 10 * period, 100 * period);
 }
 
-std::string Format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
+std::string Format(const char* fmt, double a, double b) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
   return buf;
 }
 
@@ -118,13 +120,15 @@ Figure OpenLoopFigure(const lti::StateSpace& L, const lti::MarginsResult& mg, do
   mag.series.push_back({"L", d.omega, d.magnitude_db});
   mag.series.push_back(HorizontalLine("0 dB", w.front(), w.back(), 0.0));
   for (const auto& c : mg.gain_crossovers)
-    mag.marker_lines.push_back({c.omega, Format("PM %.1f deg", c.phase_margin_deg), 2});
+    mag.marker_lines.push_back(
+        {c.omega, Format("PM %.1f deg at %.3g rad/s", c.phase_margin_deg, c.omega), 2});
   for (const auto& c : mg.phase_crossovers)
-    mag.marker_lines.push_back({c.omega, Format("GM %.1f dB", c.gain_margin_db), 3});
+    mag.marker_lines.push_back(
+        {c.omega, Format("GM %.1f dB at %.3g rad/s", c.gain_margin_db, c.omega), 3});
   Panel ph = LogFrequencyPanel("Phase [deg]", AxisUnit::kDegree);
   ph.series.push_back({"L", d.omega, d.phase_deg});
-  // −180° modulo 360°: the level nearest to the phase at the first phase crossover (or the
-  // low-frequency phase) so that the reference line lies inside the plotted range.
+  // −180° modulo 360°: the level nearest to the low-frequency phase (the unwrapped phase starts
+  // there), so that the reference line lies inside the plotted range.
   const double ref = d.phase_deg.front();
   const double minus180 = -180.0 + 360.0 * std::round((ref + 180.0) / 360.0);
   ph.series.push_back(HorizontalLine("-180 deg", w.front(), w.back(), minus180));
@@ -139,7 +143,8 @@ Figure SensitivityFigure(const lti::OneDofLoop& lp, const lti::StateSpace& W,
                          const lti::StateSpace& WpS, const lti::HinfResult& wps, double w_min,
                          double w_max) {
   std::vector<double> w = lti::AdaptiveFrequencyGrid(WpS, w_min, w_max, kBodePoints);
-  lti::BodeData s = lti::Bode(lp.S, 0, 0, w), wp = lti::Bode(W, 0, 0, w), ws = lti::Bode(WpS, 0, 0, w);
+  lti::BodeData s = lti::Bode(lp.S, 0, 0, w), wp = lti::Bode(W, 0, 0, w),
+                ws = lti::Bode(WpS, 0, 0, w);
   Figure fig;
   fig.name = "sensitivity";
   fig.title = "Sensitivity S and the bound 1/|Wp| (thesis A figure 5-7)";
@@ -155,7 +160,8 @@ Figure SensitivityFigure(const lti::OneDofLoop& lp, const lti::StateSpace& W,
   bottom.series.push_back(HorizontalLine("0 dB (|Wp S| = 1)", w.front(), w.back(), 0.0));
   bottom.x_label = "Frequency [rad/s]";
   if (std::isfinite(wps.peak_frequency)) {
-    const MarkerLine peak{wps.peak_frequency, Format("||Wp S|| = %.4f", wps.norm), 3};
+    const MarkerLine peak{wps.peak_frequency,
+                          Format("||Wp S|| = %.4f at %.3g rad/s", wps.norm, wps.peak_frequency), 3};
     top.marker_lines.push_back(peak);
     bottom.marker_lines.push_back(peak);
   }
@@ -207,8 +213,10 @@ StudyResult Fail(StudyResult r, const std::string& message) {
 /// Sets a quantity that can legitimately be infinite or undefined (no crossover, not settled):
 /// then it is left out and the reason goes to the log, so no non-finite number is reported.
 void SetIfFinite(StudyResult& r, const std::string& name, double value, const std::string& why) {
-  if (std::isfinite(value)) r.Set(name, value);
-  else r.log.push_back(name + " not reported: " + why);
+  if (std::isfinite(value))
+    r.Set(name, value);
+  else
+    r.log.push_back(name + " not reported: " + why);
 }
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
@@ -236,13 +244,16 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
       const std::complex<double> l = a.loop.closed_loop_poles[i];
       unstable += !(l.real() < -1e-12 * std::max(1.0, std::abs(l)));
     }
-    return Fail(std::move(r), "the closed loop is unstable (" + std::to_string(unstable) +
-                                  " closed-loop pole(s) on or right of the imaginary axis): margins, "
-                                  "Ms and ||Wp S|| are not defined; see the closed_loop_poles table");
+    return Fail(std::move(r),
+                "the closed loop is unstable (" + std::to_string(unstable) +
+                    " closed-loop pole(s) on or right of the imaginary axis): margins, "
+                    "Ms and ||Wp S|| are not defined; see the closed_loop_poles table");
   }
-  if (a.wps.status != lti::HinfStatus::kOk)
-    return Fail(std::move(r), std::string("||Wp S||: ") + lti::ToString(a.wps.status) + ": " +
-                                  a.wps.message);
+  if (a.wps.status != lti::HinfStatus::kOk) {
+    r.Set("closed_loop_stable", 1.0);
+    return Fail(std::move(r),
+                std::string("||Wp S||: ") + lti::ToString(a.wps.status) + ": " + a.wps.message);
+  }
   if (control.Cancelled()) return r;
 
   SetIfFinite(r, "pm_deg", mg.pm_deg, "|L| never crosses 1 (no gain crossover)");
@@ -262,9 +273,10 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   r.figures.push_back(SensitivityFigure(a.loop, W, WpS, a.wps, w_min, w_max));
 
   control.Report(0.7, "step responses");
-  const double t_final = b.t_final > 0 ? b.t_final
-                                       : AutomaticFinalTime(a.loop.closed_loop_poles,
-                                                            std::isfinite(mg.wc_gain) ? mg.wc_gain : 1.0);
+  const double t_final = b.t_final > 0
+                             ? b.t_final
+                             : AutomaticFinalTime(a.loop.closed_loop_poles,
+                                                  std::isfinite(mg.wc_gain) ? mg.wc_gain : 1.0);
   const lti::TimeResponse ref = lti::StepResponse(a.loop.T, t_final, kStepSamples);
   const lti::TimeResponse dist = lti::StepResponse(a.loop.SG, t_final, kStepSamples);
   for (const auto* resp : {&ref, &dist})
@@ -273,11 +285,16 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
         return Fail(std::move(r), "the step response is not finite (t_final = " +
                                       std::to_string(t_final) + " s is too long for this loop)");
   const lti::StepInfo info = lti::ComputeStepInfo(ref, lti::DcGain(a.loop.T));
-  SetIfFinite(r, "rise_time_s", info.rise_time, "the step response never reaches 90 % of its final value");
+  SetIfFinite(r, "rise_time_s", info.rise_time,
+              "the step response never reaches 90 % of its final value");
   r.Set("overshoot_pct", info.overshoot_percent);
-  if (info.settled) r.Set("settling_time_s", info.settling_time);
-  else r.log.push_back("settling_time_s not reported: the step response is not within 2 % of its "
-                       "final value at t_final = " + std::to_string(t_final) + " s");
+  if (info.settled)
+    r.Set("settling_time_s", info.settling_time);
+  else
+    r.log.push_back(
+        "settling_time_s not reported: the step response is not within 2 % of its "
+        "final value at t_final = " +
+        std::to_string(t_final) + " s");
   r.figures.push_back(StepFigure(ref, dist));
   control.Report(1.0, "done");
   return r;
@@ -288,9 +305,10 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
 StudyType LoopAnalysisStudyType() {
   StudyType t;
   t.type = "loop_analysis";
-  t.description = "One-degree-of-freedom loop (thesis A figure 5-1) of one channel of the model "
-                  "with the lead/roll-off controller of eq. (2-1) and the weight Wp of eq. (2-8): "
-                  "margins, Ms, ||Wp S||, closed-loop poles, step and disturbance responses";
+  t.description =
+      "One-degree-of-freedom loop (thesis A figure 5-1) of one channel of the model "
+      "with the lead/roll-off controller of eq. (2-1) and the weight Wp of eq. (2-8): "
+      "margins, Ms, ||Wp S||, closed-loop poles, step and disturbance responses";
   t.figures = {"open_loop", "sensitivity", "step"};
   t.settings_keys = {"input", "output", "controller", "weight", "w_min", "w_max", "t_final"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };

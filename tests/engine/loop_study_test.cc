@@ -68,9 +68,18 @@ TEST(LoopStudy, ReproducesTable5_1TrueModel) {
 TEST(LoopStudy, QuantitiesAreTheDocumentedOnes) {
   StudyResult r = RunExample();
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
-  const std::vector<std::string> names = {
-      "pm_deg", "gm_db", "wc_gain_rad_s", "wc_phase_rad_s", "ms", "hinf_WpS", "closed_loop_stable",
-      "delay_margin_s", "hinf_WpS_frequency_rad_s", "rise_time_s", "overshoot_pct", "settling_time_s"};
+  const std::vector<std::string> names = {"pm_deg",
+                                          "gm_db",
+                                          "wc_gain_rad_s",
+                                          "wc_phase_rad_s",
+                                          "ms",
+                                          "hinf_WpS",
+                                          "closed_loop_stable",
+                                          "delay_margin_s",
+                                          "hinf_WpS_frequency_rad_s",
+                                          "rise_time_s",
+                                          "overshoot_pct",
+                                          "settling_time_s"};
   ASSERT_EQ(r.quantities.size(), names.size());
   for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(r.quantities[i].first, names[i]);
 }
@@ -164,19 +173,22 @@ std::string ParseErrorWithSettings(const std::string& settings) {
 constexpr const char* kWeight = R"("weight": {"omega_b": 4.153})";
 
 TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": -42, "omega_c": 9}, )") +
-                kWeight + "}"),
-            "studies[0].settings.controller.Kp: expected a positive number, got -42");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "t_end": 3})"),
-            "studies[0].settings.t_end: unknown field (allowed here: input, output, controller, "
-            "weight, w_min, w_max, t_final)");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "output": 1})"),
-            "studies[0].settings.output: expected an integer in [0, 0], got 1");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": -42, "omega_c": 9}, )") +
+          kWeight + "}"),
+      "studies[0].settings.controller.Kp: expected a positive number, got -42");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "t_end": 3})"),
+      "studies[0].settings.t_end: unknown field (allowed here: input, output, controller, "
+      "weight, w_min, w_max, t_final)");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "output": 1})"),
+      "studies[0].settings.output: expected an integer in [0, 0], got 1");
   EXPECT_EQ(ParseErrorWithSettings(
                 std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "wc": 9}, )") +
                 kWeight + "}"),
@@ -184,7 +196,8 @@ TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
   EXPECT_EQ(ParseErrorWithSettings(
                 std::string(R"({"controller": {"type": "pid", "Kp": 42, "omega_c": 9}, )") +
                 kWeight + "}"),
-            "studies[0].settings.controller.type: expected one of \"lead_rolloff\", got the string \"pid\"");
+            "studies[0].settings.controller.type: expected one of \"lead_rolloff\", got the string "
+            "\"pid\"");
   EXPECT_EQ(ParseErrorWithSettings(
                 R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9},
                     "weight": {"omega_b": 4.153, "M": 0}})"),
@@ -192,10 +205,11 @@ TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
   EXPECT_EQ(ParseErrorWithSettings(R"({"weight": {"omega_b": 4.153}})"),
             "studies[0].settings.controller: expected a value (required field is missing), got "
             "nothing");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "t_final": -1})"),
-            "studies[0].settings.t_final: expected a positive number, got -1");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "t_final": -1})"),
+      "studies[0].settings.t_final: expected a positive number, got -1");
 }
 
 TEST(LoopStudy, UnstableLoopIsAnErrorWithoutNonFiniteQuantities) {
