@@ -52,8 +52,10 @@ TEST(LoopStudy, ReproducesTable5_1TrueModel) {
   EXPECT_LT(Get(r, "wc_gain_rad_s"), Get(r, "wc_phase_rad_s"));
   // The peak of |Wp S| is at the flexible mode (ω2 ≈ 42.7 rad/s, closed loop ≈ 40 rad/s).
   EXPECT_NEAR(Get(r, "hinf_WpS_frequency_rad_s"), 40.1, 0.5);
-  // Delay margin: the smallest PM/ω over the crossovers, here the first one.
-  EXPECT_LE(Get(r, "delay_margin_s"), Get(r, "pm_deg") * M_PI / 180 / Get(r, "wc_gain_rad_s") + 1e-12);
+  // Delay margin: the smallest PM/ω over the crossovers; here the third one (43.8 rad/s,
+  // PM 203.6°) is smaller than the first's PM/ω = 0.0918 s.
+  EXPECT_LT(Get(r, "delay_margin_s"), Get(r, "pm_deg") * M_PI / 180 / Get(r, "wc_gain_rad_s"));
+  EXPECT_NEAR(Get(r, "delay_margin_s"), 0.0811, 1e-4);
   EXPECT_GT(Get(r, "rise_time_s"), 0.0);
   EXPECT_GE(Get(r, "overshoot_pct"), 0.0);
   EXPECT_GT(Get(r, "settling_time_s"), Get(r, "rise_time_s"));
@@ -66,9 +68,18 @@ TEST(LoopStudy, ReproducesTable5_1TrueModel) {
 TEST(LoopStudy, QuantitiesAreTheDocumentedOnes) {
   StudyResult r = RunExample();
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
-  const std::vector<std::string> names = {
-      "pm_deg", "gm_db", "wc_gain_rad_s", "wc_phase_rad_s", "ms", "hinf_WpS", "closed_loop_stable",
-      "delay_margin_s", "hinf_WpS_frequency_rad_s", "rise_time_s", "overshoot_pct", "settling_time_s"};
+  const std::vector<std::string> names = {"pm_deg",
+                                          "gm_db",
+                                          "wc_gain_rad_s",
+                                          "wc_phase_rad_s",
+                                          "ms",
+                                          "hinf_WpS",
+                                          "closed_loop_stable",
+                                          "delay_margin_s",
+                                          "hinf_WpS_frequency_rad_s",
+                                          "rise_time_s",
+                                          "overshoot_pct",
+                                          "settling_time_s"};
   ASSERT_EQ(r.quantities.size(), names.size());
   for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(r.quantities[i].first, names[i]);
 }
@@ -162,19 +173,22 @@ std::string ParseErrorWithSettings(const std::string& settings) {
 constexpr const char* kWeight = R"("weight": {"omega_b": 4.153})";
 
 TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": -42, "omega_c": 9}, )") +
-                kWeight + "}"),
-            "studies[0].settings.controller.Kp: expected a positive number, got -42");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "t_end": 3})"),
-            "studies[0].settings.t_end: unknown field (allowed here: input, output, controller, "
-            "weight, w_min, w_max, t_final)");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "output": 1})"),
-            "studies[0].settings.output: expected an integer in [0, 0], got 1");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": -42, "omega_c": 9}, )") +
+          kWeight + "}"),
+      "studies[0].settings.controller.Kp: expected a positive number, got -42");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "t_end": 3})"),
+      "studies[0].settings.t_end: unknown field (allowed here: input, output, controller, "
+      "weight, w_min, w_max, t_final)");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "output": 1})"),
+      "studies[0].settings.output: expected an integer in [0, 0], got 1");
   EXPECT_EQ(ParseErrorWithSettings(
                 std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "wc": 9}, )") +
                 kWeight + "}"),
@@ -182,7 +196,8 @@ TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
   EXPECT_EQ(ParseErrorWithSettings(
                 std::string(R"({"controller": {"type": "pid", "Kp": 42, "omega_c": 9}, )") +
                 kWeight + "}"),
-            "studies[0].settings.controller.type: expected one of \"lead_rolloff\", got the string \"pid\"");
+            "studies[0].settings.controller.type: expected one of \"lead_rolloff\", got the string "
+            "\"pid\"");
   EXPECT_EQ(ParseErrorWithSettings(
                 R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9},
                     "weight": {"omega_b": 4.153, "M": 0}})"),
@@ -190,10 +205,11 @@ TEST(LoopStudy, BadSettingsFailAtParseWithTheJsonPath) {
   EXPECT_EQ(ParseErrorWithSettings(R"({"weight": {"omega_b": 4.153}})"),
             "studies[0].settings.controller: expected a value (required field is missing), got "
             "nothing");
-  EXPECT_EQ(ParseErrorWithSettings(
-                std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
-                kWeight + R"(, "t_final": -1})"),
-            "studies[0].settings.t_final: expected a positive number, got -1");
+  EXPECT_EQ(
+      ParseErrorWithSettings(
+          std::string(R"({"controller": {"type": "lead_rolloff", "Kp": 42, "omega_c": 9}, )") +
+          kWeight + R"(, "t_final": -1})"),
+      "studies[0].settings.t_final: expected a positive number, got -1");
 }
 
 TEST(LoopStudy, UnstableLoopIsAnErrorWithoutNonFiniteQuantities) {
