@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/project.h"
+#include "lti/frequency_response.h"
 #include "lti/two_mass_plant.h"
 #include "study/study.h"
 
@@ -30,14 +31,19 @@ double Get(const StudyResult& r, const std::string& name) {
 }
 
 TEST(LoopStudy, ExampleModelIsTheTwoMassPlant) {
+  // The example's lumped network, reduced to mass-normalized modes, has the input-output behaviour
+  // of the modal form (3-15) (whose states are scaled to a first entry of 1): same poles, same
+  // frequency response.
   io::Project p = io::LoadProjectFile(kExample);
+  ASSERT_EQ(p.model.type, "lumped");
   const lti::StateSpace G = lti::TwoMassPlant(0.8944, 0.02);
-  const lti::StateSpace& s = p.model.state_space;
+  const lti::StateSpace& s = p.model.System();
   ASSERT_EQ(s.A.rows(), 4);
-  EXPECT_EQ((s.A - G.A).norm(), 0.0);
-  EXPECT_EQ((s.B - G.B).norm(), 0.0);
-  EXPECT_EQ((s.C - G.C).norm(), 0.0);
-  EXPECT_EQ((s.D - G.D).norm(), 0.0);
+  lti::FrequencyResponseEvaluator eg(G), es(s);
+  for (double w : {0.3, 5.0, 40.0, 42.69, 45.0, 300.0}) {
+    std::complex<double> a = eg.Evaluate(w)(0, 0), b = es.Evaluate(w)(0, 0);
+    EXPECT_LT(std::abs(a - b), 1e-9 * std::abs(a)) << "w = " << w;
+  }
 }
 
 TEST(LoopStudy, ReproducesTable5_1TrueModel) {
