@@ -52,15 +52,7 @@ LoopSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (auto r = w.Optional("A")) b.A = r->PositiveNumber();
   if (auto r = w.Optional("M")) b.M = r->PositiveNumber();
 
-  auto lo = s.Optional("w_min"), hi = s.Optional("w_max");
-  if (lo.has_value() != hi.has_value())
-    (lo ? *lo : *hi).FailMessage("give both w_min and w_max, or neither (automatic range)");
-  if (lo) {
-    b.w_min = lo->PositiveNumber();
-    b.w_max = hi->PositiveNumber();
-    if (b.w_max <= b.w_min) hi->Fail("a number larger than w_min = " + std::to_string(b.w_min));
-    if (b.w_max / b.w_min > 1e12) hi->Fail("a range of at most 12 decades above w_min");
-  }
+  ReadFrequencyRange(s, &b.w_min, &b.w_max);
   if (auto r = s.Optional("t_final")) b.t_final = r->PositiveNumber();
   return b;
 }

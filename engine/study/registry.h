@@ -13,6 +13,9 @@ StudyType LoopAnalysisStudyType();  // study/loop_study.cc
 
 /// Settings helper shared by the study types: a channel given as an index from 0 or as one of
 /// the model's input/output `names`; `what` is "inputs" or "outputs" for the message.
+/// Optional settings `w_min`, `w_max` [rad/s]: both or neither (then left unchanged), positive,
+/// w_max > w_min, at most 12 decades.
+void ReadFrequencyRange(const io::JsonReader& s, double* w_min, double* w_max);
 long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::string>& names, const char* what);
 
 }  // namespace ew

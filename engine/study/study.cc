@@ -75,6 +75,17 @@ io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const
   return j;
 }
 
+void ReadFrequencyRange(const io::JsonReader& s, double* w_min, double* w_max) {
+  auto lo = s.Optional("w_min"), hi = s.Optional("w_max");
+  if (lo.has_value() != hi.has_value())
+    (lo ? *lo : *hi).FailMessage("give both w_min and w_max, or neither (automatic range)");
+  if (!lo) return;
+  *w_min = lo->PositiveNumber();
+  *w_max = hi->PositiveNumber();
+  if (*w_max <= *w_min) hi->Fail("a number larger than w_min = " + std::to_string(*w_min));
+  if (*w_max / *w_min > 1e12) hi->Fail("a range of at most 12 decades above w_min");
+}
+
 long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::string>& names, const char* what) {
   if (r.value().is_string()) {
     std::string s = r.String();
