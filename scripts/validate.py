@@ -27,6 +27,16 @@ def fmt(v):
     return str(v)
 
 
+def demote_headings(text, top):
+    """Shifts the Markdown headings of a note so that its highest level is `top` (the note sits
+    inside a project's section)."""
+    levels = [len(l) - len(l.lstrip("#")) for l in text.splitlines() if l.startswith("#")]
+    if not levels:
+        return text
+    shift = max(0, top - min(levels))
+    return "\n".join(("#" * shift + l) if l.startswith("#") else l for l in text.splitlines())
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", required=True)
@@ -95,7 +105,7 @@ def main():
                 lines += [f"![{stem} / {name} / {fig}](figures/{stem}/{name}/{fig})", ""]
         note = os.path.join(ROOT, "docs", "validation_notes", stem + ".md")
         if os.path.exists(note):
-            lines += [open(note).read().rstrip(), ""]
+            lines += [demote_headings(open(note).read().rstrip(), 3), ""]
     passed = sum(1 for s in summary if s[2]["pass"])
     head = [f"**Summary:** {passed} of {len(summary)} published values reproduced within their stated tolerance"
             + (f"; {failures} studies failed to run." if failures else "."), ""]

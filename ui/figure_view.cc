@@ -13,6 +13,14 @@ plot::Unit ToUnit(AxisUnit u) {
     default: return plot::Unit::kPlain;
   }
 }
+plot::Marker ToMarker(MarkerShape m) {
+  switch (m) {
+    case MarkerShape::kSquare: return plot::Marker::kSquare;
+    case MarkerShape::kDiamond: return plot::Marker::kDiamond;
+    case MarkerShape::kCross: return plot::Marker::kCross;
+    default: return plot::Marker::kCircle;
+  }
+}
 plot::LineStyle ToStyle(LineStyle s) {
   switch (s) {
     case LineStyle::kDashed: return plot::LineStyle::kDashed;
@@ -63,9 +71,11 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
       spec.style = ToStyle(s.style);
       int count = (int)std::min(s.x.size(), s.y.size());
       if (s.kind == SeriesKind::kMarkers) {
+        spec.marker = ToMarker(s.marker);
+        spec.marker_size = s.marker == MarkerShape::kCross ? 5.0f : 4.0f;
         plot::PlotScatter(s.label.c_str(), s.x.data(), s.y.data(), count, spec);
       } else {
-        if (s.kind == SeriesKind::kLineMarkers) spec.marker = plot::Marker::kCircle;
+        if (s.kind == SeriesKind::kLineMarkers) spec.marker = ToMarker(s.marker);
         plot::PlotLine(s.label.c_str(), s.x.data(), s.y.data(), count, spec);
       }
     }

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "lti/frequency_response.h"
+#include "lti/interconnect.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -22,6 +23,30 @@ BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   ReadFrequencyRange(s, &b.w_min, &b.w_max);
   if (auto r = s.Optional("points")) b.points = (int)r->IntegerInRange(16, 20000);
   return b;
+}
+
+// Poles (crosses) and transmission zeros (circles) of the channel in the complex plane.
+Figure PoleZeroMap(const Eigen::VectorXcd& poles, const Eigen::VectorXcd& zeros, const std::string& channel) {
+  Figure f;
+  f.name = "pzmap";
+  f.title = "Pole-zero map: " + channel;
+  Panel p;
+  p.x_label = "Real axis [rad/s]";
+  p.y_label = "Imaginary axis [rad/s]";
+  Series sp{"poles"}, sz{"zeros"};
+  sp.kind = sz.kind = SeriesKind::kMarkers;
+  sp.marker = MarkerShape::kCross;
+  sp.color = 0;
+  sz.color = 3;
+  for (long i = 0; i < poles.size(); ++i) { sp.x.push_back(poles[i].real()); sp.y.push_back(poles[i].imag()); }
+  for (long i = 0; i < zeros.size(); ++i) {
+    if (!std::isfinite(zeros[i].real()) || !std::isfinite(zeros[i].imag())) continue;
+    sz.x.push_back(zeros[i].real());
+    sz.y.push_back(zeros[i].imag());
+  }
+  p.series = {sp, sz};
+  f.panels.push_back(std::move(p));
+  return f;
 }
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
@@ -76,6 +101,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   ph.marker_lines = mag.marker_lines;
   fig.panels = {std::move(mag), std::move(ph)};
   r.figures.push_back(std::move(fig));
+  r.figures.push_back(PoleZeroMap(lti::Poles(sys), lti::TransmissionZeros(sys.Channel(b.output, b.input)), channel));
   control.Report(1.0, "done");
   return r;
 }
@@ -86,7 +112,7 @@ StudyType BodeStudyType() {
   StudyType t;
   t.type = "bode";
   t.description = "Bode diagram (magnitude and unwrapped phase) of one channel of the model";
-  t.figures = {"bode"};
+  t.figures = {"bode", "pzmap"};
   t.settings_keys = {"input", "output", "w_min", "w_max", "points"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;

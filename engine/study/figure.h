@@ -14,6 +14,9 @@ enum class AxisScale { kLinear, kLog10 };
 enum class AxisUnit { kPlain, kDecibel, kDegree };
 enum class SeriesKind { kLine, kMarkers, kLineMarkers };
 enum class LineStyle { kSolid, kDashed, kDotted };
+/// Marker of kMarkers / kLineMarkers series (a pole–zero map draws poles as crosses, zeros as
+/// circles).
+enum class MarkerShape { kCircle, kSquare, kDiamond, kCross };
 
 struct Series {
   std::string label;
@@ -22,6 +25,7 @@ struct Series {
   LineStyle style = LineStyle::kSolid;
   int color = -1;  // palette index; -1 = next in order
   float width = 2.0f;
+  MarkerShape marker = MarkerShape::kCircle;
 };
 
 /// A vertical line at x (for example a crossover or a mode switch), drawn over the plot height.

@@ -116,3 +116,29 @@ TEST(BodeStudy, ExampleProjectReportsThePeak) {
 
 }  // namespace
 }  // namespace ew
+
+namespace ew {
+namespace {
+
+TEST(BodeStudy, PoleZeroMapHoldsThePolesAndTheTransmissionZeros) {
+  io::Project p = io::LoadProjectFile(EW_SOURCE_DIR "/assets/examples/statespace_bode.json");
+  StudyResult r = RunStudy(p, *p.FindStudy("bode"), {});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
+  const Figure* f = r.FindFigure("pzmap");
+  ASSERT_NE(f, nullptr);
+  const Series& poles = f->panels[0].series[0];
+  const Series& zeros = f->panels[0].series[1];
+  EXPECT_EQ(poles.x.size(), 4u);
+  // G = 1823.29/(s² + 1.708 s + 1823.29) − 3240/(s² + 1.8 s + 32400): numerator of degree 2.
+  ASSERT_EQ(zeros.x.size(), 2u);
+  const lti::StateSpace& s = p.model.System();
+  for (size_t i = 0; i < zeros.x.size(); ++i) {
+    std::complex<double> z(zeros.x[i], zeros.y[i]);
+    Eigen::MatrixXcd M = z * Eigen::MatrixXcd::Identity(4, 4) - s.A.cast<std::complex<double>>();
+    std::complex<double> g = (s.C.cast<std::complex<double>>() * M.partialPivLu().solve(s.B.cast<std::complex<double>>()))(0, 0);
+    EXPECT_LT(std::abs(g), 1e-9) << "G(z) at zero " << z;  // |G| ~ 1 away from the zeros
+  }
+}
+
+}  // namespace
+}  // namespace ew
