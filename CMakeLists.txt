@@ -23,6 +23,11 @@ if(EMSCRIPTEN)
   # The engine reports bad input with exceptions (ew::InputError): they must work in WASM too.
   add_compile_options(-fexceptions)
   add_link_options(-fexceptions)
+  # Shared-memory threads: the browser workbench runs studies off the main thread and sweeps on
+  # several workers (the page is cross-origin isolated, web/serve.py). A pool of 4 workers is
+  # started with the module so that std::thread starts without waiting for the event loop.
+  add_compile_options(-pthread)
+  add_link_options(-pthread -sPTHREAD_POOL_SIZE=4)
 else()
   set(EIGENWORK_WASM OFF)
 endif()
@@ -66,6 +71,6 @@ if(EIGENWORK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(EIGENWORK_BUILD_BENCH AND NOT EIGENWORK_WASM)
+if(EIGENWORK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

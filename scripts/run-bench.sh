@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Runs every Google Benchmark target of the native build, 5 repetitions each, and prints the
-# medians (and the ratio of each benchmark to the first of its family, the reference).
+# make bench: every Google Benchmark target of the native build (5 repetitions, medians, ratio to
+# the first of each family), then every cross-build benchmark (bench/*_cross.cc) natively and as
+# WASM under node, side by side with the WASM/native ratio and the ratio of any reference tool
+# (Octave, SciPy) the program timed in the same run.
 set -euo pipefail
 NATIVE=${1:-build/native}
+WASM=${2:-build/wasm}
+export NODE_PATH=/usr/share/nodejs
 mkdir -p build/bench
 for b in "$NATIVE"/bin/*_bench; do
   [ -x "$b" ] || continue
@@ -24,4 +28,17 @@ for arg, items in by_arg.items():
     for base, t, unit in items:
         print(f"{base + '/' + arg:45s} {t:10.4f} {unit}   {t / ref:6.2f}x")
 PY
+done
+
+for b in "$NATIVE"/bin/*_cross; do
+  [ -x "$b" ] || continue
+  name=$(basename "$b")
+  echo "=== $name (native and WASM)"
+  "$b" > "build/bench/$name.native.txt"
+  if [ -f "$WASM/bin/$name.js" ]; then
+    node --no-experimental-fetch "$WASM/bin/$name.js" > "build/bench/$name.wasm.txt"
+  else
+    echo "(no WASM build of $name in $WASM/bin)"; : > "build/bench/$name.wasm.txt"
+  fi
+  python3 scripts/bench_table.py "build/bench/$name.native.txt" "build/bench/$name.wasm.txt"
 done
