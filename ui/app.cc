@@ -20,10 +20,10 @@ namespace fs = std::filesystem;
 
 StudyJob::StudyJob(io::Project project, StudySpec spec)
     : project_(std::move(project)), spec_(std::move(spec)) {
-#ifdef __EMSCRIPTEN__
-  Run();  // no threads in this build; studies here are short
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  Run();  // a WASM build without shared memory has no threads: the study runs inside the frame
 #else
-  thread_ = std::thread([this] { Run(); });
+  thread_ = std::thread([this] { Run(); });  // in the browser: a pthread on a web worker
 #endif
 }
 
@@ -120,7 +120,10 @@ bool App::SetUiScale(float scale) {
   return true;
 }
 
-void App::Teardown() { jobs_.clear(); }
+void App::Teardown() {
+  jobs_.clear();
+  abandoned_.clear();
+}
 
 void App::Log(LogLevel level, const std::string& text) {
   std::time_t t = std::time(nullptr);
@@ -150,7 +153,7 @@ bool App::OpenProjectText(const std::string& text, const std::string& name, cons
     editor_error_.clear();
     results_.clear();
     figure_states_.clear();
-    jobs_.clear();
+    AbandonJobs();
     selected_study_ = project_->studies.empty() ? "" : project_->studies.front().name;
     bode_input_ = bode_output_ = 0;
     bode_dirty_ = true;
@@ -217,7 +220,24 @@ void App::StartSpec(const StudySpec& spec) {
   jobs_.push_back(std::make_unique<StudyJob>(*project_, spec));
 }
 
+std::vector<std::tuple<std::string, double, std::string>> App::RunningJobs() const {
+  std::vector<std::tuple<std::string, double, std::string>> out;
+  for (const auto& j : jobs_) out.emplace_back(j->study_name(), j->Progress(), j->Stage());
+  return out;
+}
+
+void App::AbandonJobs() {
+  // Joining a running study here would block the frame (in the browser: the page) until the study
+  // reaches its next cancellation point; cancelled jobs are dropped by PollJobs once they stop.
+  for (auto& j : jobs_) {
+    j->Cancel();
+    abandoned_.push_back(std::move(j));
+  }
+  jobs_.clear();
+}
+
 void App::PollJobs() {
+  std::erase_if(abandoned_, [](const std::unique_ptr<StudyJob>& j) { return j->Done(); });
   for (size_t i = 0; i < jobs_.size();) {
     if (!jobs_[i]->Done()) { ++i; continue; }
     StudyResult r = jobs_[i]->TakeResult();
@@ -309,6 +329,7 @@ void App::AfterRender(int fb_w, int fb_h) {
 
 void App::Frame() {
   plot::NewFrame();
+  automation_.clear();  // only what this frame draws is clickable for the browser tests
   PollJobs();
   MenuBar();
   // Layout below the menu bar. WorkPos only accounts for the menu bar from the next frame on,
@@ -356,6 +377,7 @@ std::vector<std::string> App::OpenWindows() const {
   if (show_bode_) w.push_back("Bode plot");
   if (show_results_) w.push_back("Study results");
   if (show_about_) w.push_back("About eigenwork");
+  if (show_solver_ && !(jobs_.empty() && last_solve_.it.empty())) w.push_back("Solver progress");
   return w;
 }
 
@@ -453,10 +475,14 @@ void App::ProjectPanel() {
       ImGui::TableNextColumn();
       if (running) {
         if (ImGui::SmallButton("Cancel")) running->Cancel();
-      } else if (ImGui::SmallButton("Run")) {
-        StartStudy(s.name);
-        selected_study_ = s.name;
-        show_results_ = true;
+        Mark("Studies>" + s.name + ">Cancel");
+      } else {
+        if (ImGui::SmallButton("Run")) {
+          StartStudy(s.name);
+          selected_study_ = s.name;
+          show_results_ = true;
+        }
+        Mark("Studies>" + s.name + ">Run");
       }
       ImGui::PopID();
     }
@@ -644,7 +670,14 @@ void App::ResultsView() {
 // cancel. Shown only while something runs or a solver history exists.
 void App::SolverPanel() {
   if (jobs_.empty() && last_solve_.it.empty()) return;
-  ImGui::SetNextWindowSize(ImVec2(460 * options_.ui_scale, 380 * options_.ui_scale), ImGuiCond_FirstUseEver);
+  // First shown in the lower right, over the plots, so that the project panel's study table
+  // (with its own Run/Cancel buttons) stays visible.
+  const ImVec2 size(460 * options_.ui_scale, 380 * options_.ui_scale);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float margin = 12 * options_.ui_scale;
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x - size.x - margin,
+                                 vp->Pos.y + vp->Size.y * 0.78f - size.y), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Solver progress", &show_solver_)) { ImGui::End(); return; }
   SolverHistory live;
   for (const auto& j : jobs_) {
@@ -655,6 +688,7 @@ void App::SolverPanel() {
       j->Cancel();
       Log(LogLevel::kWarning, "cancel requested for " + j->study_name());
     }
+    Mark("Solver progress>" + j->study_name() + ">Cancel");
     ImGui::ProgressBar((float)j->Progress(), ImVec2(-1, 0), j->Stage().c_str());
     if (live.it.empty()) {
       j->CopyIterations(live.it, live.cost, live.infeas);

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "figure_view.h"
@@ -28,8 +29,8 @@ struct LogEntry {
   std::string text;
 };
 
-/// A study running off the UI thread (natively a std::thread; in the browser it runs inside the
-/// frame, since the studies of this build are short). Progress and cancel are shared atomics.
+/// A study running off the UI thread: a std::thread natively and, in the browser, a pthread on a
+/// web worker (the WASM build has shared memory). Progress and cancel are shared atomics.
 class StudyJob {
  public:
   StudyJob(io::Project project, StudySpec spec);
@@ -111,6 +112,8 @@ class App {
   /// titles of the open windows: what browser tests use to click through the UI.
   const std::map<std::string, std::pair<ImVec2, ImVec2>>& automation_items() const { return automation_; }
   std::vector<std::string> OpenWindows() const;
+  /// Running studies (name, progress in [0, 1], stage) for the page and the browser tests.
+  std::vector<std::tuple<std::string, double, std::string>> RunningJobs() const;
 
   /// Headless screenshot mode: windows at fixed positions, no autosave.
   void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
@@ -129,6 +132,7 @@ class App {
   void StartStudy(const std::string& name);
   void StartSpec(const StudySpec& spec);
   void PollJobs();
+  void AbandonJobs();
   void SaveProject(bool save_as);
   void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
   void ProjectChanged();
@@ -146,6 +150,7 @@ class App {
   std::map<std::string, StudyResult> results_;
   std::map<std::string, FigureViewState> figure_states_;
   std::vector<std::unique_ptr<StudyJob>> jobs_;
+  std::vector<std::unique_ptr<StudyJob>> abandoned_;  // cancelled, dropped once they stop
   std::deque<LogEntry> log_;
   std::string selected_study_;
   std::optional<CaptureRequest> capture_;

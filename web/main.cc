@@ -3,6 +3,7 @@
 // scaled by the same factor, so text stays crisp on HiDPI screens.
 #include <GLFW/glfw3.h>
 #include <emscripten.h>
+#include <emscripten/threading.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -83,6 +84,12 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   if (g_app)
     for (const auto& [k, r] : g_app->automation_items()) items[k] = {r.first.x, r.first.y, r.second.x, r.second.y};
   j["items"] = items;
+  ew::io::Json jobs = ew::io::Json::array();
+  if (g_app)
+    for (const auto& [name, progress, stage] : g_app->RunningJobs())
+      jobs.push_back({{"name", name}, {"progress", progress}, {"stage", stage}});
+  j["jobs"] = jobs;
+  j["threads"] = emscripten_has_threading_support() ? 1 : 0;
   g_status = j.dump();
   return g_status.c_str();
 }

@@ -1,6 +1,8 @@
 #include "modal/block_sweep.h"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <chrono>
 #include <thread>
 
@@ -37,8 +39,11 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
   ModalOptions modal = options.modal;
   modal.num_modes = options.track_modes;
   modal.ordering.clear();  // per sample: the grid changes with Hy
+  std::atomic<bool> stop{false};
+  std::mutex report_mutex;
+  size_t finished = 0;
   auto work = [&](size_t first, size_t stride) {
-    for (size_t s = first; s < n; s += stride) {
+    for (size_t s = first; s < n && !stop.load(); s += stride) {
       structure::BlockWithHoleSpec spec = options.base;
       spec.Hy_percent = options.hy_percent[s];
       structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
@@ -49,6 +54,10 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
       // The outer-boundary dofs are numbered alike for every Hy (the hole is interior), so the
       // restricted shapes of different samples are comparable entry by entry.
       if (out.modes[s].ok()) shapes[s] = RestrictToDofs(out.modes[s].modes, m.outer_boundary_dofs);
+      if (options.on_sample) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!options.on_sample(++finished, n)) stop.store(true);
+      }
     }
   };
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
@@ -61,6 +70,12 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
   work(0, threads);
   for (auto& t : pool) t.join();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (stop.load()) {
+    out.status = ModalStatus::kCancelled;
+    out.message = "cancelled after " + std::to_string(finished) + " of " + std::to_string(n) +
+                  " samples";
+    return out;
+  }
   for (size_t s = 0; s < n; ++s)
     if (!out.modes[s].ok()) {
       out.status = out.modes[s].status;

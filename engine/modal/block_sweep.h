@@ -3,6 +3,7 @@
 // and the mode switches along the sweep. Samples run in parallel threads.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct BlockSweepOptions {
   size_t reference_sample = 0;  // shapes of this sample are the reference (Hy = 5 %)
   int threads = 2;
   ModalOptions modal;   // num_modes is set to track_modes
+  /// Called (from any worker thread, one call at a time) after each finished sample with the
+  /// number of finished samples; returning false stops the sweep: samples not yet started are
+  /// skipped and the result has status kCancelled.
+  std::function<bool(size_t done, size_t total)> on_sample;
 
   /// Empty if valid, otherwise the option and the violated constraint.
   std::string Validate() const;

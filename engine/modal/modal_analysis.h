@@ -43,7 +43,7 @@ struct ModalOptions {
   std::string Validate() const;
 };
 
-enum class ModalStatus { kOk, kInvalidOptions, kFactorizationFailed, kNotConverged };
+enum class ModalStatus { kOk, kInvalidOptions, kFactorizationFailed, kNotConverged, kCancelled };
 
 struct ModalResult {
   ModalStatus status = ModalStatus::kOk;

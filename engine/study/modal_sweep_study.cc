@@ -56,8 +56,18 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   o.modal = sm.modal.solver;
   if (std::string why = o.Validate(); !why.empty()) throw InputError(spec.path + ".settings", why);
   control.Report(0.02, "sweep of " + std::to_string(o.hy_percent.size()) + " samples");
+  o.on_sample = [&control](size_t done, size_t total) {
+    control.Report(0.02 + 0.93 * static_cast<double>(done) / static_cast<double>(total),
+                   "sample " + std::to_string(done) + " of " + std::to_string(total));
+    return !control.Cancelled();
+  };
   modal::BlockSweepResult s = modal::SweepBlockWithHole(o);
   StudyResult r;
+  if (s.status == modal::ModalStatus::kCancelled) {
+    r.status = StudyStatus::kCancelled;
+    r.message = "modal sweep " + s.message;
+    return r;
+  }
   if (!s.ok()) {
     r.status = StudyStatus::kError;
     r.message = "modal sweep failed: " + s.message;

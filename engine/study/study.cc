@@ -122,9 +122,9 @@ StudyResult RunStudy(const io::Project& project, const StudySpec& study, const R
   try {
     if (!type) throw InputError(study.path + ".type", "a known study type", study.type);
     r = type->run(project, study, control);
-    if (control.Cancelled()) {
+    if (control.Cancelled()) {  // keep a study's own account of where it stopped
+      if (r.status != StudyStatus::kCancelled || r.message.empty()) r.message = "cancelled by the user";
       r.status = StudyStatus::kCancelled;
-      r.message = "cancelled by the user";
     }
   } catch (const std::exception& e) {
     r = StudyResult();

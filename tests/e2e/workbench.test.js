@@ -2,6 +2,8 @@
 // playwright-core, opens an example through the File menu, opens Help > About, checks that the
 // canvas shows non-uniform pixels, that bad input is reported while the project is kept, that the
 // open project survives a reload (IndexedDB autosave), and that the console stayed free of errors.
+// A second test runs a long study on a worker thread: the page keeps drawing frames, progress is
+// reported, and Cancel stops the study.
 'use strict';
 const { test, before, after } = require('node:test');
 const assert = require('node:assert');
@@ -183,6 +185,58 @@ test('workbench loads, menus work, bad input is reported, project survives reloa
   await page.screenshot({ path: path.join(artifacts, 'workbench_reloaded.png') });
   // The only errors allowed are the ones the test provoked on purpose (in the app's log, not
   // the console).
+  assert.deepStrictEqual(problems, []);
+  await context.close();
+});
+
+test('a long study runs off the main thread, reports progress and can be cancelled', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('pageerror', (e) => problems.push(String(e)));
+  await page.goto(baseUrl);
+  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
+  assert.strictEqual(await page.evaluate(() => self.crossOriginIsolated), true);
+  let st = await status(page);
+  assert.strictEqual(st.threads, 1, 'the WASM build must have shared-memory threads');
+
+  await clickItem(page, 'File');
+  await clickItem(page, 'File>Open example', { hoverOnly: true });
+  await clickItem(page, 'File>Open example>block_with_hole.json');
+  st = await status(page);
+  assert.ok(st.log.some((l) => l.startsWith('opened block_with_hole.json')), st.log.join('\n'));
+
+  // The 81-sample sweep takes minutes in the browser; it must not block the page.
+  await clickItem(page, 'Studies>modal_sweep>Run');
+  await page.waitForFunction(() => window.ewStatus().jobs.some((j) => j.name === 'modal_sweep' && j.progress > 0.02),
+                             null, { timeout: 120000, polling: 250 });
+  // A page blocked by the study would draw no frame until the study ends (minutes). Software
+  // rendering on a loaded CI machine draws only a few frames per second, so the criterion is the
+  // longest gap between frames over 3 s, not the frame rate.
+  const { frames, maxGap } = await page.evaluate(() => new Promise((resolve) => {
+    let n = 0, last = performance.now(), gap = 0; const t0 = last;
+    const tick = (t) => {
+      n++; gap = Math.max(gap, t - last); last = t;
+      if (t - t0 < 3000) requestAnimationFrame(tick); else resolve({ frames: n, maxGap: gap });
+    };
+    requestAnimationFrame(tick);
+  }));
+  assert.ok(frames >= 4 && maxGap < 1500, `${frames} frames in 3 s, longest gap ${maxGap.toFixed(0)} ms while the study runs`);
+  st = await status(page);
+  const job = st.jobs.find((j) => j.name === 'modal_sweep');
+  assert.ok(job && job.progress < 0.9 && /sample \d+ of 81/.test(job.stage), JSON.stringify(st.jobs));
+  await page.screenshot({ path: path.join(artifacts, 'workbench_study_running.png') });
+
+  // The solver-progress panel (which every long computation shows) has the Cancel button.
+  st = await status(page);
+  assert.ok(st.windows.includes('Solver progress'), st.windows.join(', '));
+  await clickItem(page, 'Solver progress>modal_sweep>Cancel');
+  await page.waitForFunction(() => window.ewStatus().jobs.length === 0, null, { timeout: 60000, polling: 250 });
+  st = await status(page);
+  assert.ok(st.log.some((l) => l === 'cancel requested for modal_sweep'), st.log.join('\n'));
+  assert.ok(st.log.some((l) => /study modal_sweep cancelled: modal sweep cancelled after \d+ of 81 samples/.test(l)),
+            st.log.join('\n'));
   assert.deepStrictEqual(problems, []);
   await context.close();
 });

@@ -44,3 +44,33 @@ TEST(BlockSweep, RejectsUnrepresentableSamplesBeforeSolving) {
 
 }  // namespace
 }  // namespace ew::modal
+
+// The sweep reports every finished sample and stops when asked: samples not yet started are
+// skipped and the result says so (the studies' Cancel button relies on this).
+TEST(BlockSweep, ReportsProgressAndStopsWhenAsked) {
+  ew::modal::BlockSweepOptions o;
+  o.base.nx = 21;
+  o.base.ny = 41;
+  for (double h = 5; h <= 85; h += 5) o.hy_percent.push_back(h);  // 17 samples
+  o.threads = 2;
+  std::vector<size_t> reported;
+  o.on_sample = [&](size_t done, size_t total) {
+    EXPECT_EQ(total, 17u);
+    reported.push_back(done);
+    return done < 3;
+  };
+  ew::modal::BlockSweepResult r = ew::modal::SweepBlockWithHole(o);
+  EXPECT_EQ(r.status, ew::modal::ModalStatus::kCancelled);
+  ASSERT_GE(reported.size(), 3u);
+  EXPECT_LE(reported.size(), 4u);  // the other thread may finish the sample it had started
+  for (size_t i = 0; i < reported.size(); ++i) EXPECT_EQ(reported[i], i + 1);
+  EXPECT_NE(r.message.find("cancelled after"), std::string::npos) << r.message;
+
+  // Without a stop request every sample is reported once, in order of completion.
+  reported.clear();
+  o.on_sample = [&](size_t done, size_t) { reported.push_back(done); return true; };
+  r = ew::modal::SweepBlockWithHole(o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(reported.size(), 17u);
+  EXPECT_EQ(reported.back(), 17u);
+}
