@@ -16,6 +16,7 @@ PKGS=(
   emscripten binaryen
   chromium fonts-dejavu-core
   python3 dpkg-dev xz-utils
+  octave octave-control  # reference for tests/engine/lti_octave_test.cc and bench/hinf_cross.cc
 )
 
 missing=()
