@@ -531,6 +531,16 @@ void App::BodeView() {
   bode_dirty_ |= channel_combo("input", &bode_input_, model.inputs(), model.input_names, "u");
   ImGui::SameLine();
   bode_dirty_ |= channel_combo("output", &bode_output_, model.outputs(), model.output_names, "y");
+  // A bode study with an "overlay" (several parameter values, thesis A figure 2-5) is drawn as
+  // such while the checkbox is on; off, the view shows the model's single response.
+  const StudySpec* overlay_study = nullptr;
+  for (const auto& s : project_->studies)
+    if (s.type == "bode" && s.settings.contains("overlay")) { overlay_study = &s; break; }
+  if (overlay_study) {
+    ImGui::SameLine();
+    bode_dirty_ |= ImGui::Checkbox("overlay", &bode_overlay_);
+    Mark("Bode plot>overlay");
+  }
   const std::string key = "__bode_view";
   // Large finite-element models take seconds to reduce: computed on request, off the UI thread.
   const bool large = model.type == "block_with_hole";
@@ -553,6 +563,8 @@ void App::BodeView() {
     spec.settings = io::Json::object();
     for (const auto& s : project_->studies)
       if (s.type == "bode") { spec.settings = s.settings; break; }
+    if (overlay_study && bode_overlay_) spec.settings = overlay_study->settings;
+    else spec.settings.erase("overlay");
     spec.settings["input"] = bode_input_;
     spec.settings["output"] = bode_output_;
     StartSpec(spec);

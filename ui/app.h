@@ -167,6 +167,7 @@ class App {
   int bode_input_ = 0, bode_output_ = 0;
   bool bode_dirty_ = true;
   bool bode_requested_ = false;  // large models: the user pressed Compute
+  bool bode_overlay_ = true;     // draw the project's bode overlay (if it has one)
 };
 
 }  // namespace ew::ui

@@ -1,5 +1,13 @@
-// Study "bode": frequency response of one channel of the project's state-space model.
+// Study "bode": frequency response of one channel of the project's state-space model; with an
+// "overlay", the response of a lumped model re-evaluated for several values of one of its named
+// parameters, all in one diagram (thesis A figure 2-5: the two-mass plant for eleven masses m).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "lti/frequency_response.h"
 #include "lti/interconnect.h"
@@ -9,11 +17,85 @@ namespace ew {
 
 namespace {
 
+// At most this many overlaid responses (a legend of more is unreadable).
+constexpr int kMaxOverlay = 32;
+
+/// `"overlay": {"parameter": "m", "values": [...]}` or `{"parameter": "m", "from", "to",
+/// "count"}` (equally spaced, both ends included): the model re-evaluated for every value of one
+/// plain parameter of its lumped network (derived parameters, e.g. k(m) of thesis A eq. (2-14),
+/// follow).
+struct OverlaySettings {
+  std::string parameter;
+  std::vector<double> values;
+};
+
 struct BodeSettings {
   long input = 0, output = 0;
   double w_min = 0, w_max = 0;  // 0: automatic from the poles
   int points = 400;
+  std::optional<OverlaySettings> overlay;
 };
+
+// The project's lumped network with `parameter` set to `value`.
+structure::LumpedNetwork WithParameter(const io::Project& p, const std::string& parameter, double value) {
+  auto net = std::get<structure::LumpedNetwork>(p.model.structure->spec);
+  for (auto& q : net.parameters)
+    if (q.name == parameter) q.value = value;
+  return net;
+}
+
+OverlaySettings ReadOverlay(const io::Project& p, const io::JsonReader& o) {
+  if (p.model.type != "lumped")
+    throw InputError(o.path(), "an overlay only for a lumped model (it varies a named parameter of the network)",
+                     "model type \"" + p.model.type + "\"");
+  if (!o.IsObject())
+    o.Fail("an object {\"parameter\", \"values\"} or {\"parameter\", \"from\", \"to\", \"count\"}");
+  o.RejectUnknownKeys({"parameter", "values", "from", "to", "count"});
+  OverlaySettings ov;
+  const auto& net = std::get<structure::LumpedNetwork>(p.model.structure->spec);
+  io::JsonReader name = o.Required("parameter");
+  ov.parameter = name.String();
+  std::string plain;
+  const structure::LumpedParameter* found = nullptr;
+  for (const auto& q : net.parameters) {
+    if (q.of.empty()) plain += (plain.empty() ? "\"" : ", \"") + q.name + "\"";
+    if (q.name == ov.parameter) found = &q;
+  }
+  if (!found) name.Fail("the name of a plain parameter of model.network (" + (plain.empty() ? "it has none" : plain) + ")");
+  if (!found->of.empty())
+    name.Fail("a plain parameter (\"" + found->name + "\" is derived from \"" + found->of + "\"; vary that one)");
+
+  const bool range = o.Has("from") || o.Has("to") || o.Has("count");
+  if (auto v = o.Optional("values")) {
+    if (range) v->FailMessage("give either values or from, to and count, not both");
+    const size_t n = v->ArraySize();
+    if (n < 1 || n > (size_t)kMaxOverlay) v->Fail("an array of 1 to " + std::to_string(kMaxOverlay) + " numbers");
+    for (size_t i = 0; i < n; ++i) ov.values.push_back(v->At(i).Number());
+  } else if (range) {
+    const double from = o.Required("from").Number();
+    io::JsonReader to = o.Required("to");
+    const double hi = to.Number();
+    if (!(hi > from)) to.Fail("a number larger than from = " + std::to_string(from));
+    const int count = (int)o.Required("count").IntegerInRange(2, kMaxOverlay);
+    for (int i = 0; i < count; ++i) ov.values.push_back(from + (hi - from) * i / (count - 1));
+  } else {
+    o.FailMessage("give the parameter's values: \"values\": [...], or \"from\", \"to\" and \"count\"");
+  }
+  // Every value must give a valid network (positive masses, finite derived parameters).
+  for (size_t i = 0; i < ov.values.size(); ++i) {
+    const std::string where = o.Has("values") ? o.path() + ".values[" + std::to_string(i) + "]" : o.path();
+    const std::string what = ov.parameter + " = " + io::Json(ov.values[i]).dump();
+    const structure::LumpedNetwork varied = WithParameter(p, ov.parameter, ov.values[i]);
+    try {
+      varied.Validate("model.network");
+    } catch (const InputError& e) {
+      throw InputError(where, what + " makes the model invalid (" + e.what() + ")");
+    }
+    for (const auto& [q, x] : structure::EvaluateParameters(varied))
+      if (!std::isfinite(x)) throw InputError(where, what + " makes parameter " + q + " non-finite");
+  }
+  return ov;
+}
 
 BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   BodeSettings b;
@@ -22,7 +104,39 @@ BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.outputs(), m.output_names, "outputs");
   ReadFrequencyRange(s, &b.w_min, &b.w_max);
   if (auto r = s.Optional("points")) b.points = (int)r->IntegerInRange(16, 20000);
+  if (auto r = s.Optional("overlay")) b.overlay = ReadOverlay(p, *r);
   return b;
+}
+
+/// The highest interior local maximum of |G| on the grid (a resonance peak, as opposed to the
+/// largest gain, which for a plant with rigid-body modes lies at the low end of the range),
+/// refined by golden-section search in log ω between its grid neighbours. {NaN, NaN} if |G| has
+/// no interior maximum on the grid.
+std::pair<double, double> ResonancePeak(const lti::StateSpace& sys, long out, long in,
+                                        const std::vector<double>& w) {
+  lti::FrequencyResponseEvaluator eval(sys);
+  auto gain = [&](double x) { return std::abs(eval.Evaluate(x)(out, in)); };
+  std::vector<double> g(w.size());
+  for (size_t i = 0; i < w.size(); ++i) g[i] = gain(w[i]);
+  long best = -1;
+  for (size_t i = 1; i + 1 < w.size(); ++i)
+    if (std::isfinite(g[i]) && g[i] > g[i - 1] && g[i] >= g[i + 1] && (best < 0 || g[i] > g[best])) best = (long)i;
+  const double nan = std::nan("");
+  if (best < 0) return {nan, nan};
+  double a = std::log(w[best - 1]), b = std::log(w[best + 1]);
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
+    const double c = b - r * (b - a), d = a + r * (b - a);
+    if (gain(std::exp(c)) > gain(std::exp(d))) b = d; else a = c;
+  }
+  const double wm = std::exp(0.5 * (a + b)), gm = gain(wm);
+  return gm >= g[best] ? std::make_pair(gm, wm) : std::make_pair(g[best], w[best]);
+}
+
+std::string FormatValue(const std::string& name, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s = %.4g", name.c_str(), v);
+  return buf;
 }
 
 // Poles (crosses) and transmission zeros (circles) of the channel in the complex plane.
@@ -91,14 +205,62 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   mag.x_scale = AxisScale::kLog10;
   mag.y_unit = AxisUnit::kDecibel;
   mag.legend = false;
-  mag.series.push_back({channel, d.omega, d.magnitude_db});
-  mag.marker_lines.push_back({w_peak, "peak", 3});
   Panel ph = mag;
-  ph.series = {{channel, d.omega, d.phase_deg}};
   ph.y_label = "Phase [deg]";
   ph.y_unit = AxisUnit::kDegree;
   ph.x_label = "Frequency [rad/s]";
-  ph.marker_lines = mag.marker_lines;
+  if (!b.overlay) {
+    mag.series.push_back({channel, d.omega, d.magnitude_db});
+    mag.marker_lines.push_back({w_peak, "peak", 3});
+    ph.series = {{channel, d.omega, d.phase_deg}};
+    ph.marker_lines = mag.marker_lines;
+  } else {
+    // One response per parameter value, each on its own adaptive grid (every value moves the
+    // resonances), over the nominal model's frequency range.
+    const OverlaySettings& ov = *b.overlay;
+    fig.title += " for " + std::to_string(ov.values.size()) + " values of " + ov.parameter;
+    mag.legend = true;
+    Table t;
+    t.columns = {ov.parameter, "peak_gain_db", "peak_frequency_rad_s", "resonance_gain_db",
+                 "resonance_frequency_rad_s", "first_flexible_mode_rad_s"};
+    double best_mode = -1, best_at = 0;
+    io::StructuralModel varied = *p.model.structure;
+    for (size_t i = 0; i < ov.values.size(); ++i) {
+      if (control.Cancelled()) break;
+      control.Report(0.7 + 0.3 * i / ov.values.size(), FormatValue(ov.parameter, ov.values[i]));
+      varied.spec = WithParameter(p, ov.parameter, ov.values[i]);
+      const io::StructuralAnalysis an = io::AnalyzeStructure(varied);
+      if (!an.modes.ok())
+        throw InputError(spec.path + ".settings.overlay", FormatValue(ov.parameter, ov.values[i]) +
+                                                              ": modal analysis failed: " + an.modes.message);
+      const lti::StateSpace& si = an.state_space;
+      const std::vector<double> wi = lti::AdaptiveFrequencyGrid(si, b.w_min, b.w_max, b.points);
+      const lti::BodeData di = lti::Bode(si, b.output, b.input, wi);
+      const auto [pk, wpk] = lti::PeakGain(si, b.output, b.input, wi);
+      const auto [rg, wr] = ResonancePeak(si, b.output, b.input, wi);
+      // Lowest flexible (nonzero) undamped natural frequency of the modal analysis.
+      double flex = std::nan("");
+      for (long k = 0; k < an.modes.omega.size(); ++k)
+        if (an.modes.omega[k] > 0) { flex = an.modes.omega[k]; break; }
+      const io::Json none = "-";
+      auto cell = [&](double x) { return std::isfinite(x) ? io::Json(x) : none; };
+      t.rows.push_back({ov.values[i], cell(20 * std::log10(pk)), cell(wpk), cell(20 * std::log10(rg)), cell(wr),
+                        cell(flex)});
+      if (std::isfinite(flex) && flex > best_mode) best_mode = flex, best_at = ov.values[i];
+      const std::string label = FormatValue(ov.parameter, ov.values[i]);
+      Series sm{label, di.omega, di.magnitude_db}, sp{label, di.omega, di.phase_deg};
+      // The palette has 10 colours: from the 11th response on, dashed lines tell them apart.
+      if (i >= 10) sm.style = sp.style = LineStyle::kDashed;
+      mag.series.push_back(std::move(sm));
+      ph.series.push_back(std::move(sp));
+    }
+    r.tables.emplace_back("overlay", std::move(t));
+    r.Set("overlay_count", (double)ov.values.size());
+    if (best_mode > 0) {
+      r.Set("overlay_max_flexible_mode_rad_s", best_mode);
+      r.Set("overlay_max_flexible_mode_at", best_at);
+    }
+  }
   fig.panels = {std::move(mag), std::move(ph)};
   r.figures.push_back(std::move(fig));
   r.figures.push_back(PoleZeroMap(lti::Poles(sys), lti::TransmissionZeros(sys.Channel(b.output, b.input)), channel));
@@ -111,9 +273,11 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
 StudyType BodeStudyType() {
   StudyType t;
   t.type = "bode";
-  t.description = "Bode diagram (magnitude and unwrapped phase) of one channel of the model";
+  t.description =
+      "Bode diagram (magnitude and unwrapped phase) of one channel of the model, optionally "
+      "overlaid for several values of a parameter of a lumped model";
   t.figures = {"bode", "pzmap"};
-  t.settings_keys = {"input", "output", "w_min", "w_max", "points"};
+  t.settings_keys = {"input", "output", "w_min", "w_max", "points", "overlay"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   return t;
