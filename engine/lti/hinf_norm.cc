@@ -133,6 +133,7 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
   };
   consider(0.0);
   for (const auto& p : DescribePoles(poles)) {
+    if (p.pole.imag() < 0) continue;  // its conjugate gives the same frequencies
     consider(p.natural_frequency);
     consider(std::fabs(p.pole.imag()));
     if (p.damping < 0.7) consider(p.natural_frequency * std::sqrt(1.0 - 2.0 * p.damping * p.damping));
@@ -147,6 +148,27 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
     res.peak_frequency = sys.states() == 0 ? kInf : 0.0;
     res.message = "static gain or zero response";
     return res;
+  }
+
+  // Polish the best candidate before the first Hamiltonian test. At a lightly damped peak the
+  // sampled value lies below the peak by more than the tolerance (the peak moves off the mode's
+  // ωn√(1 − 2ζ²) through the other modes' residues), so the first eigenvalue problem would only
+  // find the crossings around it and a second one would be needed to certify the bound; polished
+  // within ±4ζ of the nearest mode (golden section: an attained value, lb can only rise), the
+  // first test usually certifies it. Each test is a (2n)×(2n) eigenvalue problem, by far the
+  // largest cost.
+  bool polished = false;  // lb is a golden-section maximum around w_peak
+  if (std::isfinite(w_peak) && w_peak > 0) {
+    double zeta_near = 0.5, dist = kInf;
+    for (const auto& p : DescribePoles(poles)) {
+      if (!(p.natural_frequency > 0)) continue;
+      const double d = std::fabs(std::log(p.natural_frequency / w_peak));
+      if (d < dist) dist = d, zeta_near = p.damping;
+    }
+    const double rel = std::clamp(4.0 * zeta_near, 1e-6, 0.5);
+    auto [g, w] = GoldenMax(sigma, w_peak / (1.0 + rel), w_peak * (1.0 + rel));
+    if (g > lb && std::isfinite(g)) { lb = g; w_peak = w; }
+    polished = true;
   }
 
   std::vector<double> last_crossings;
@@ -189,6 +211,7 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
       const double a = crossings[k], b = crossings[k + 1];
       consider(a > 0 ? std::sqrt(a * b) : 0.5 * (a + b));
     }
+    if (lb > before) polished = false;
     if (lb <= before * (1.0 + opt.tolerance)) {
       // No progress: the crossings bracket a peak that is within the tolerance of lb.
       converged = true;
@@ -201,8 +224,9 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
                   " iterations; norm is a lower bound";
   }
 
-  // Polish the peak between the neighbouring crossings (or a narrow bracket).
-  if (std::isfinite(w_peak) && w_peak > 0) {
+  // Polish the peak between the neighbouring crossings (or a narrow bracket), unless the bound
+  // certified by the Hamiltonian test is the polished one already.
+  if (!polished && std::isfinite(w_peak) && w_peak > 0) {
     double lo = w_peak * (1.0 - 1e-3), hi = w_peak * (1.0 + 1e-3);
     for (double c : last_crossings) {
       if (c < w_peak && c > 0) lo = std::max(lo, c);
