@@ -35,7 +35,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The loops whose margins are compared: the thesis A Table 5-1 loop (ζ = 0.02 and the literal
 // 0.005), K/(s(s+1)(s+2)) and the SISO random systems up to order 16 scaled to a peak gain of 2
-// (so |L| crosses 1 at least twice).
+// (so that |L| crosses 1).
 struct MarginCase {
   std::string name;
   StateSpace L;
