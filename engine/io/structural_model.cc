@@ -141,7 +141,11 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
       fe = std::move(b.fe);
       act = {b.actuator_dof};
       sensors = {modal::ModalSensor{b.sensor_dof, modal::SensorKind::kDisplacement}};
+      a.block_solid = std::move(b.solid);
+      a.block_actuator_node = b.actuator_node;
+      a.block_sensor_node = b.sensor_node;
     }
+    a.full_to_free = fe.full_to_free;
     a.mass_kg = fe.mass;
     a.free_dofs = fe.size();
     a.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

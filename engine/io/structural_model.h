@@ -39,6 +39,12 @@ struct StructuralAnalysis {
   modal::ModalResult modes;
   lti::StateSpace state_space;
   double assembly_seconds = 0.0;
+  /// What a drawing of the modes needs (study/mode_shapes.h): the free index of every full dof
+  /// (−1 where fixed or unused; empty for lumped networks, whose dof i is mass i), and for the
+  /// block the solid flag of every element and its actuator and sensor nodes.
+  std::vector<long> full_to_free;
+  std::vector<bool> block_solid;
+  int block_actuator_node = -1, block_sensor_node = -1;
 };
 
 /// Reads a structural model (`m` is the "model" object). Throws InputError naming the path.

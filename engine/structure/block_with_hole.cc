@@ -1,6 +1,8 @@
 #include "structure/block_with_hole.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -25,21 +27,42 @@ long HoleElements(double percent, long n_el) {
   return count;
 }
 
-struct Grid {
-  int nx, ny;
-  double dx, dy;
-  long hole_i0, hole_i1, hole_j0, hole_j1;  // element index range [i0, i1) × [j0, j1) of the hole
-};
-
-Grid MakeGrid(const BlockWithHoleSpec& s) {
-  Grid g{s.nx, s.ny, s.Lx / (s.nx - 1), s.Ly / (s.ny - 1), 0, 0, 0, 0};
+// Sizes and hole of a spec whose sizes and hole were validated.
+BlockGrid MakeGrid(const BlockWithHoleSpec& s) {
+  BlockGrid g;
+  g.nx = s.nx;
+  g.ny = s.ny;
+  g.dx = s.Lx / (s.nx - 1);
+  g.dy = s.Ly / (s.ny - 1);
   const long nxe = s.nx - 1, nye = s.ny - 1;
   const long hx = HoleElements(s.Hx_percent, nxe), hy = HoleElements(s.Hy_percent, nye);
-  g.hole_i0 = (nxe - hx) / 2;
-  g.hole_i1 = g.hole_i0 + hx;
-  g.hole_j0 = (nye - hy) / 2;
-  g.hole_j1 = g.hole_j0 + hy;
+  g.hole_i0 = (int)((nxe - hx) / 2);
+  g.hole_i1 = g.hole_i0 + (int)hx;
+  g.hole_j0 = (int)((nye - hy) / 2);
+  g.hole_j1 = g.hole_j0 + (int)hy;
   return g;
+}
+
+// The node at (x, y), or -1 if the point is not on a node of the grid (to 1e-6 of a spacing).
+int NodeAt(const BlockGrid& g, double x, double y) {
+  const double fi = x / g.dx, fj = y / g.dy;
+  const long i = std::lround(fi), j = std::lround(fj);
+  if (!std::isfinite(fi) || !std::isfinite(fj) || std::fabs(fi - i) > 1e-6 || std::fabs(fj - j) > 1e-6) return -1;
+  if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) return -1;
+  return (int)(j * g.nx + i);
+}
+
+// The node of a picked position, or an InputError naming `path` and saying why not.
+int PickedNode(const BlockGrid& g, double x, double y, const std::string& path) {
+  const std::string at = "[" + Num(x) + ", " + Num(y) + "]";
+  const int n = NodeAt(g, x, y);
+  if (n < 0)
+    throw InputError(path, "a node position [x, y] in m on the grid (multiples of dx = " + Num(g.dx) +
+                               " m, dy = " + Num(g.dy) + " m, inside the block)",
+                     at);
+  if (!g.NodeInSolid(n % g.nx, n / g.nx))
+    throw InputError(path, "a node of the solid, not inside the hole", at);
+  return n;
 }
 
 }  // namespace
@@ -79,6 +102,11 @@ void BlockWithHoleSpec::Validate(const std::string& prefix) const {
   };
   hole(Hx_percent, nx, "Hx_percent", "nx");
   hole(Hy_percent, ny, "Hy_percent", "ny");
+  const BlockGrid g = MakeGrid(*this);
+  if (std::isnan(actuator_x) != std::isnan(actuator_y))
+    throw InputError(prefix + ".actuator_at", "both coordinates [x, y] or none", "one");
+  if (!std::isnan(actuator_x)) PickedNode(g, actuator_x, actuator_y, prefix + ".actuator_at");
+  if (sensor == BlockSensor::kNode) PickedNode(g, sensor_x, sensor_y, prefix + ".sensor_at");
   if (sensor == BlockSensor::kRightEdgeHeight) {
     const double dy = Ly / (ny - 1);
     const double j = sensor_height / dy;
@@ -90,14 +118,51 @@ void BlockWithHoleSpec::Validate(const std::string& prefix) const {
   }
 }
 
+bool BlockGrid::Solid(int i, int j) const {
+  if (i < 0 || j < 0 || i >= nx - 1 || j >= ny - 1) return false;
+  return !(i >= hole_i0 && i < hole_i1 && j >= hole_j0 && j < hole_j1);
+}
+
+bool BlockGrid::NodeInSolid(int i, int j) const {
+  return Solid(i - 1, j - 1) || Solid(i, j - 1) || Solid(i - 1, j) || Solid(i, j);
+}
+
+int BlockGrid::NearestSolidNode(double x, double y) const {
+  const int i = std::clamp((int)std::lround(x / dx), 0, nx - 1);
+  const int j = std::clamp((int)std::lround(y / dy), 0, ny - 1);
+  if (NodeInSolid(i, j)) return j * nx + i;
+  // Inside the hole: the nearest of the hole's four sides.
+  int best = -1;
+  double best_d = 1e300;
+  for (auto [ci, cj] : {std::pair{hole_i0, j}, std::pair{hole_i1, j}, std::pair{i, hole_j0}, std::pair{i, hole_j1}}) {
+    const double d = std::hypot(ci * dx - x, cj * dy - y);
+    if (NodeInSolid(ci, cj) && d < best_d) best_d = d, best = cj * nx + ci;
+  }
+  return best;
+}
+
+BlockGrid BlockWithHoleGrid(const BlockWithHoleSpec& spec, const std::string& prefix) {
+  spec.Validate(prefix);
+  BlockGrid g = MakeGrid(spec);
+  g.actuator_node = std::isnan(spec.actuator_x) ? (g.ny / 2) * g.nx  // middle of the left edge (ny odd)
+                                                : NodeAt(g, spec.actuator_x, spec.actuator_y);
+  switch (spec.sensor) {
+    case BlockSensor::kTopRight: g.sensor_node = (g.ny - 1) * g.nx + (g.nx - 1); break;
+    case BlockSensor::kRightEdgeHeight:
+      g.sensor_node = (int)std::lround(spec.sensor_height / g.dy) * g.nx + (g.nx - 1);
+      break;
+    case BlockSensor::kNode: g.sensor_node = NodeAt(g, spec.sensor_x, spec.sensor_y); break;
+  }
+  return g;
+}
+
 Eigen::Vector2d BlockWithHoleModel::NodePosition(int node) const {
   const int i = node % spec.nx, j = node / spec.nx;
   return {i * spec.Lx / (spec.nx - 1), j * spec.Ly / (spec.ny - 1)};
 }
 
 BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec) {
-  spec.Validate("block");
-  const Grid g = MakeGrid(spec);
+  const BlockGrid g = BlockWithHoleGrid(spec, "block");
   const Q4Matrices el = PlaneStrainQ4(g.dx, g.dy, spec.depth, spec.material);
   const int nxe = g.nx - 1, nye = g.ny - 1;
   const long n_full = 2L * g.nx * g.ny;
@@ -153,11 +218,8 @@ BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec) {
   out.fe.M.resize(n_free, n_free);
   out.fe.M.setFromTriplets(M.begin(), M.end());
 
-  out.actuator_node = (g.ny / 2) * g.nx;  // middle of the left edge (ny odd)
-  const int sensor_row = spec.sensor == BlockSensor::kTopRight
-                             ? g.ny - 1
-                             : static_cast<int>(std::lround(spec.sensor_height / g.dy));
-  out.sensor_node = sensor_row * g.nx + (g.nx - 1);
+  out.actuator_node = g.actuator_node;
+  out.sensor_node = g.sensor_node;
   out.actuator_dof = out.fe.FreeIndex(2L * out.actuator_node);
   out.sensor_dof = out.fe.FreeIndex(2L * out.sensor_node);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ namespace ew::structure {
 enum class BlockSensor {
   kTopRight,         // figure 6-1: u at the top-right corner
   kRightEdgeHeight,  // figure 6-8: u on the right edge, `sensor_height` above the bottom
+  kNode,             // u at the node at (sensor_x, sensor_y) (picked in the editor)
 };
 
 /// Defaults are Table 6-1 and the §6-2 mesh (nx = 201, ny = 401).
@@ -26,16 +28,40 @@ struct BlockWithHoleSpec {
   int nx = 201, ny = 401;     // nodes; both odd (§6-2, symmetry)
   BlockSensor sensor = BlockSensor::kTopRight;
   double sensor_height = 0.051;  // m above the bottom, for kRightEdgeHeight (17 % of Ly)
+  double sensor_x = 0.0, sensor_y = 0.0;  // m, for kNode
+  /// Where the force in x acts (m); NaN: the middle of the left edge (figure 6-1).
+  double actuator_x = std::numeric_limits<double>::quiet_NaN();
+  double actuator_y = std::numeric_limits<double>::quiet_NaN();
 
   /// Throws ew::InputError (path `prefix.ny`, `prefix.Hy_percent`, …) for even or too small nx,
   /// ny, non-positive sizes or material values, ν outside (−1, 0.5), a hole size outside
   /// [0, 100) %, a hole edge that does not fall on a grid line (eq. (6-3)–(6-6): with ny_el
-  /// elements, Hy must be a multiple of 200/ny_el %), or a sensor height that is not on a node.
+  /// elements, Hy must be a multiple of 200/ny_el %), a sensor height that is not on a node, or
+  /// an actuator / sensor position that is not a node of the solid (`prefix.actuator_at`,
+  /// `prefix.sensor_at`).
   void Validate(const std::string& prefix) const;
 
   /// The hole-height resolution rs of eq. (6-6) on this grid: 100 / (n_h − 1) = 200 / ny_el (%).
   double HyResolution() const { return 200.0 / (ny - 1); }
 };
+
+/// The grid of a block without assembling anything (cheap, for editors and drawings).
+struct BlockGrid {
+  int nx = 0, ny = 0;     // nodes
+  double dx = 0, dy = 0;  // element width and height (m)
+  int hole_i0 = 0, hole_i1 = 0, hole_j0 = 0, hole_j1 = 0;  // hole: elements [i0, i1) × [j0, j1)
+  int actuator_node = -1, sensor_node = -1;  // node n = j·nx + i
+
+  /// Element (i, j) (from the bottom-left) exists and is not in the hole.
+  bool Solid(int i, int j) const;
+  /// Node (i, j) belongs to at least one solid element.
+  bool NodeInSolid(int i, int j) const;
+  Eigen::Vector2d NodePosition(int node) const { return {(node % nx) * dx, (node / nx) * dy}; }
+  /// The node of the solid nearest to (x, y) m (a point inside the hole goes to its boundary).
+  int NearestSolidNode(double x, double y) const;
+};
+/// Calls spec.Validate(prefix), then describes the grid.
+BlockGrid BlockWithHoleGrid(const BlockWithHoleSpec& spec, const std::string& prefix = "block");
 
 struct BlockWithHoleModel {
   BlockWithHoleSpec spec;

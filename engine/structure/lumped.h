@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ inline constexpr int kGround = -1;
 struct LumpedMass {
   std::string name;
   LumpedValue mass;  // kg
+  /// Where the drawings (editor, mode shapes) put the mass; no physics. NaN: on a line, mass i
+  /// at (i, 0).
+  double draw_x = std::numeric_limits<double>::quiet_NaN();
+  double draw_y = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A spring (N/m) or a damper (N·s/m) between masses i and j (j may be kGround).

@@ -78,9 +78,14 @@ LumpedNetwork ParseLumped(const io::JsonReader& in) {
   const size_t n = masses.ArraySize();
   for (size_t i = 0; i < n; ++i) {
     io::JsonReader m = masses.At(i);
-    m.RejectUnknownKeys({"name", "mass"});
+    m.RejectUnknownKeys({"name", "mass", "position"});
     std::string name = m.Has("name") ? m.Required("name").String() : "m" + std::to_string(i + 1);
     net.AddMass(name, ReadValue(m.Required("mass"), true));
+    if (auto pos = m.Optional("position")) {  // drawing only
+      Eigen::VectorXd xy = pos->Vector(2);
+      net.masses.back().draw_x = xy[0];
+      net.masses.back().draw_y = xy[1];
+    }
   }
   net.springs = ReadLinks(in, "springs", "k", static_cast<long>(n));
   net.dampers = ReadLinks(in, "dampers", "c", static_cast<long>(n));
@@ -133,7 +138,7 @@ BeamModel ParseBeam(const io::JsonReader& in) {
 
 BlockWithHoleSpec ParseBlockWithHole(const io::JsonReader& in) {
   in.RejectUnknownKeys({"Lx", "Ly", "depth", "rho", "E", "nu", "Hx_percent", "Hy_percent", "nx",
-                        "ny", "sensor", "sensor_height"});
+                        "ny", "sensor", "sensor_height", "sensor_at", "actuator_at"});
   BlockWithHoleSpec s;
   s.Lx = OptionalNumber(in, "Lx", s.Lx, true);
   s.Ly = OptionalNumber(in, "Ly", s.Ly, true);
@@ -145,11 +150,25 @@ BlockWithHoleSpec ParseBlockWithHole(const io::JsonReader& in) {
   if (auto v = in.Optional("Hy_percent")) s.Hy_percent = v->Number();
   if (auto v = in.Optional("nx")) s.nx = static_cast<int>(v->IntegerInRange(3, 100001));
   if (auto v = in.Optional("ny")) s.ny = static_cast<int>(v->IntegerInRange(3, 100001));
-  if (auto v = in.Optional("sensor"))
-    s.sensor = v->OneOf({"top_right", "right_edge"}) == "top_right"
-                   ? BlockSensor::kTopRight
-                   : BlockSensor::kRightEdgeHeight;
+  if (auto v = in.Optional("sensor")) {
+    const std::string kind = v->OneOf({"top_right", "right_edge", "node"});
+    s.sensor = kind == "top_right"    ? BlockSensor::kTopRight
+               : kind == "right_edge" ? BlockSensor::kRightEdgeHeight
+                                      : BlockSensor::kNode;
+  }
   s.sensor_height = OptionalNumber(in, "sensor_height", s.sensor_height, false);
+  if (s.sensor == BlockSensor::kNode) {
+    Eigen::VectorXd at = in.Required("sensor_at").Vector(2);
+    s.sensor_x = at[0];
+    s.sensor_y = at[1];
+  } else if (in.Has("sensor_at")) {
+    in.Required("sensor_at").FailMessage("a sensor position is only used with \"sensor\": \"node\"");
+  }
+  if (auto v = in.Optional("actuator_at")) {
+    Eigen::VectorXd at = v->Vector(2);
+    s.actuator_x = at[0];
+    s.actuator_y = at[1];
+  }
   s.Validate(in.path());
   return s;
 }
