@@ -31,8 +31,9 @@ struct Series {
 /// A vertical line at x (for example a crossover or a mode switch), drawn over the plot height.
 struct MarkerLine {
   double x = 0.0;
-  std::string label;
+  std::string label;  // legend entry (the first panel's)
   int color = -1;
+  std::string note;   // short text beside the line's foot, e.g. "2<->3" (empty: none)
 };
 
 /// A shaded region between y_low(x) and y_high(x).
@@ -54,13 +55,17 @@ struct Panel {
   std::vector<MarkerLine> marker_lines;
   std::vector<ShadedRegion> regions;
   bool legend = true;
+  /// One data unit spans as many pixels on x as on y (drawings of a structure); the axis range
+  /// that is too short for the panel's shape is widened about its centre. Linear axes only.
+  bool equal_aspect = false;
 };
 
 struct Figure {
   std::string name;   // file stem: `bode` -> bode.png
   std::string title;
-  std::vector<Panel> panels;  // stacked vertically
+  std::vector<Panel> panels;  // stacked vertically, or in a grid of `columns` row by row
   bool link_x = true;         // panels share the x range (zoom one, zoom all)
+  int columns = 1;            // panels side by side (e.g. one per mode, thesis A figure 6-5)
 };
 
 }  // namespace ew

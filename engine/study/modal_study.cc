@@ -2,6 +2,7 @@
 // thesis B §4.3, §7.4), with the modal state-space model it implies.
 #include <cmath>
 
+#include "study/mode_shapes.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -52,6 +53,12 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   panel.series.push_back(std::move(s));
   fig.panels.push_back(std::move(panel));
   r.figures.push_back(std::move(fig));
+
+  control.Report(0.9, "mode shapes");
+  ModeShapeSet shapes = ComputeModeShapes(*p.model.structure, a);
+  ModeShapeFigureOptions fo;
+  fo.amplitude = shapes.default_amplitude;
+  r.figures.push_back(ModeShapesFigure(shapes, "Mode shapes: " + p.name + " (" + ModeShapesLegend(shapes) + ")", fo));
   control.Report(1.0, "done");
   return r;
 }
@@ -62,7 +69,7 @@ StudyType ModalStudyType() {
   StudyType t;
   t.type = "modal";
   t.description = "Mass, lowest eigenfrequencies and residuals of a structural model";
-  t.figures = {"frequencies"};
+  t.figures = {"frequencies", "mode_shapes"};
   t.settings_keys = {};
   t.validate = [](const io::Project& p, const io::JsonReader& s) {
     if (!p.model.IsStructural())

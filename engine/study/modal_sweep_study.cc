@@ -116,10 +116,13 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
     if (m >= w.keep_modes) ser.style = LineStyle::kDashed;
     panel.series.push_back(std::move(ser));
   }
+  // A dashed line halfway between the samples of each counted switch, noted with the modes
+  // that exchange places (1-based, as in the table).
   for (const auto& x : s.switches)
     if (involves_kept(x))
       panel.marker_lines.push_back({0.5 * (s.hy_percent[x.sample] + s.hy_percent[x.sample + 1]),
-                                    panel.marker_lines.empty() ? "mode switch" : "", 7});
+                                    panel.marker_lines.empty() ? "mode switch" : "", 7,
+                                    std::to_string(x.mode_a + 1) + "<->" + std::to_string(x.mode_b + 1)});
   fig.panels.push_back(std::move(panel));
   r.figures.push_back(std::move(fig));
   control.Report(1.0, "done");
