@@ -1,5 +1,6 @@
 #include "figure_view.h"
 
+#include <algorithm>
 #include <string>
 
 namespace ew::ui {
@@ -45,14 +46,19 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
     title_h = ImGui::GetItemRectSize().y + ImGui::GetStyle().ItemSpacing.y;
   }
   const int n = (int)fig.panels.size();
-  const float spacing = ImGui::GetStyle().ItemSpacing.y;
-  const float h = n > 0 ? (size.y - title_h - spacing * (n - 1)) / n : 0.0f;
+  const int cols = std::clamp(fig.columns, 1, std::max(1, n));
+  const int rows = (n + cols - 1) / cols;
+  const float spacing_x = ImGui::GetStyle().ItemSpacing.x, spacing = ImGui::GetStyle().ItemSpacing.y;
+  const float w = (size.x - spacing_x * (cols - 1)) / cols;
+  const float h = rows > 0 ? (size.y - title_h - spacing * (rows - 1)) / rows : 0.0f;
   for (int k = 0; k < n; ++k) {
     const Panel& p = fig.panels[k];
     std::string id = (p.title.empty() ? std::string() : p.title) + "##panel" + std::to_string(k);
     int flags = interactive ? plot::kPlotFlags_None : plot::kPlotFlags_NoInteraction;
     if (!p.legend) flags |= plot::kPlotFlags_NoLegend;
-    if (!plot::BeginPlot(id.c_str(), ImVec2(size.x, h), flags)) continue;
+    if (k % cols != 0) ImGui::SameLine();
+    if (!plot::BeginPlot(id.c_str(), ImVec2(w, h), flags)) continue;
+    if (p.equal_aspect) plot::SetupEqualAspect();
     plot::SetupAxis(plot::Axis::kX, p.x_label.c_str(), ToScale(p.x_scale), ToUnit(p.x_unit));
     plot::SetupAxis(plot::Axis::kY, p.y_label.c_str(), ToScale(p.y_scale), ToUnit(p.y_unit));
     if (p.x_limits) plot::SetupAxisLimits(plot::Axis::kX, p.x_limits->first, p.x_limits->second);
@@ -85,7 +91,7 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
       spec.color = m.color;
       spec.style = plot::LineStyle::kDashed;
       std::string label = (k == 0 ? m.label : std::string()) + "##vline" + std::to_string(i);
-      plot::PlotVLines(label.c_str(), &m.x, 1, spec);
+      plot::PlotVLines(label.c_str(), &m.x, 1, spec, m.note.empty() ? nullptr : &m.note);
     }
     plot::EndPlot();
     infos.push_back(plot::FramePlots().back());

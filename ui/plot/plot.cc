@@ -34,6 +34,7 @@ struct Item {
   int n = 0;
   ItemSpec spec;
   ImU32 color = 0;
+  std::vector<std::string> notes;  // kVLines: text beside each line's top
 };
 
 struct AxisState {
@@ -64,6 +65,7 @@ struct Current {
   double* link_x = nullptr;
   bool fit = false;
   bool legend = true;
+  bool equal_aspect = false;
   std::vector<Item> items;
   int next_color = 0;
 };
@@ -324,6 +326,7 @@ void SetupAxisLimits(Axis axis, double min, double max, bool always) {
 void SetupLinkX(double* range2) { g.link_x = range2; }
 void SetupFit() { g.fit = true; }
 void SetupLegend(bool show) { g.legend = show; }
+void SetupEqualAspect() { g.equal_aspect = true; }
 
 static void AddItem(ItemKind kind, const char* label, const double* x, const double* y,
                     const double* y2, int n, const ItemSpec& spec) {
@@ -351,8 +354,9 @@ void PlotShaded(const char* label, const double* xs, const double* lo, const dou
                 const ItemSpec& spec) {
   AddItem(ItemKind::kShaded, label, xs, lo, hi, n, spec);
 }
-void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec) {
+void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec, const std::string* notes) {
   AddItem(ItemKind::kVLines, label, xs, nullptr, nullptr, n, spec);
+  if (notes) g.items.back().notes.assign(notes, notes + std::max(0, n));
 }
 
 void EndPlot() {
@@ -412,6 +416,19 @@ void EndPlot() {
   float left = g.frame.Min.x + ylab_w + font * 0.8f + (ay.label.empty() ? 0.0f : font * 1.4f);
   float right = g.frame.Max.x - font * 1.9f;  // room for half of the last x tick label
   ImRect area(ImVec2(left, top), ImVec2(std::max(left + 10, right), std::max(top + 10, bottom)));
+  if (g.equal_aspect && ax.scale == Scale::kLinear && ay.scale == Scale::kLinear) {
+    const double ux = (st.x_max - st.x_min) / area.GetWidth(), uy = (st.y_max - st.y_min) / area.GetHeight();
+    if (ux > uy) {
+      const double c = 0.5 * (st.y_min + st.y_max), half = 0.5 * ux * area.GetHeight();
+      st.y_min = c - half;
+      st.y_max = c + half;
+      yt = ComputeTicks(st.y_min, st.y_max, ay.scale, ay.unit, area.GetHeight());
+    } else if (uy > ux) {
+      const double c = 0.5 * (st.x_min + st.x_max), half = 0.5 * uy * area.GetWidth();
+      st.x_min = c - half;
+      st.x_max = c + half;
+    }
+  }
 
   PlotInfo info;
   info.title = g.title;
@@ -538,6 +555,20 @@ void EndPlot() {
           float px = info.DataToPixel(it.x[i], st.y_min).x;
           AddDashedPolyline(dl, {ImVec2(px, area.Min.y), ImVec2(px, area.Max.y)}, it.color,
                             std::max(1.0f, sp.line_width * 0.75f), sp.style);
+        }
+        if (!it.notes.empty()) {
+          std::vector<float> row_end;  // right end of the last note in each text row
+          for (int i = 0; i < it.n; ++i) {
+            if (it.notes[i].empty() || !Usable(it.x[i], ax.scale)) continue;
+            const float px = info.DataToPixel(it.x[i], st.y_min).x + 3.0f;
+            const float w = ImGui::CalcTextSize(it.notes[i].c_str()).x;
+            size_t row = 0;
+            while (row < row_end.size() && px < row_end[row] + 4.0f) ++row;
+            if (row == row_end.size()) row_end.push_back(0.0f);
+            row_end[row] = px + w;
+            // At the bottom of the area: the legend sits at the top right.
+            dl->AddText(ImVec2(px, area.Max.y - font * (1.15f + row * 1.1f)), it.color, it.notes[i].c_str());
+          }
         }
         break;
       case ItemKind::kLine:

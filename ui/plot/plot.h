@@ -65,14 +65,20 @@ void SetupLinkX(double* range2);
 /// Re-fit the axes to the data this frame (e.g. after new results arrived).
 void SetupFit();
 void SetupLegend(bool show);
+/// One data unit spans as many pixels on x as on y (drawings of a structure): whichever range is
+/// too short for the data area's shape is widened about its centre. Linear axes only.
+void SetupEqualAspect();
 
 void PlotLine(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec = {});
 void PlotScatter(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec = {});
 /// Shaded band between y_low and y_high along xs.
 void PlotShaded(const char* label, const double* xs, const double* y_low, const double* y_high, int n,
                 const ItemSpec& spec = {});
-/// Vertical lines across the plot height at each x (crossovers, mode switches).
-void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec = {});
+/// Vertical lines across the plot height at each x (crossovers, mode switches). `notes`, if
+/// given, holds n short texts written beside the bottom of each line, clear of the legend
+/// (empty ones are skipped; notes that would overlap are moved up a row).
+void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec = {},
+                const std::string* notes = nullptr);
 void EndPlot();
 
 /// The information of the plots drawn in the previous frame (and this frame so far).
