@@ -1,7 +1,7 @@
 // eigenwork-headless: runs studies of a project and renders their figures offscreen (OSMesa).
 //   eigenwork-headless run PROJECT.json [--study NAME] --out DIR
 //   eigenwork-headless render PROJECT.json --study NAME --figure FIG --out FILE.png [--size WxH]
-//   eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH]
+//   eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH] [--show TITLE] [--hide TITLE]
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -28,8 +28,9 @@ constexpr const char* kUsage =
     "      without --study every study runs into DIR/NAME/.\n"
     "  render PROJECT.json --study NAME --figure FIG --out FILE.png [--size WxH]\n"
     "      Runs the study and renders one of its figures.\n"
-    "  screenshot PROJECT.json --out FILE.png [--size WxH]\n"
-    "      Renders the whole workbench with the project open and its studies run.\n"
+    "  screenshot PROJECT.json --out FILE.png [--size WxH] [--show TITLE]... [--hide TITLE]...\n"
+    "      Renders the whole workbench with the project open and its studies run;\n"
+    "      --show / --hide open or close windows by title (e.g. --show \"Mode shapes\").\n"
     "  studies PROJECT.json\n"
     "      Lists the project's studies and the figures each produces.\n"
     "  check PROJECT.json [--out FILE.json]\n"
@@ -43,6 +44,7 @@ struct Args {
   std::string command, project, study, figure, out;
   int width = 1000, height = 700;
   bool help = false;
+  std::vector<std::pair<std::string, bool>> windows;  // screenshot: --show / --hide
 };
 
 [[noreturn]] void Usage(const std::string& message) {
@@ -64,6 +66,8 @@ Args Parse(int argc, char** argv) {
     else if (s == "--study") a.study = value();
     else if (s == "--figure") a.figure = value();
     else if (s == "--out") a.out = value();
+    else if (s == "--show") a.windows.emplace_back(value(), true);
+    else if (s == "--hide") a.windows.emplace_back(value(), false);
     else if (s == "--size") {
       std::string v = value();
       int w = 0, h = 0;
@@ -121,7 +125,7 @@ int main(int argc, char** argv) {
               "  Writes DIR/results.json {study, status, message, quantities, tables, figures} and\n"
               "  DIR/FIG.png per figure; without --study, DIR/NAME/ for every study.\n"},
       {"render", "usage: eigenwork-headless render PROJECT.json --study NAME --figure FIG --out FILE.png [--size WxH]\n"},
-      {"screenshot", "usage: eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH]\n"},
+      {"screenshot", "usage: eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH] [--show TITLE]... [--hide TITLE]...\n"},
       {"studies", "usage: eigenwork-headless studies PROJECT.json\n"},
       {"check", "usage: eigenwork-headless check PROJECT.json [--out FILE.json]\n"
                 "  Exit 0 and 'ok' when the project is valid; 2 and the reason (JSON path) otherwise.\n"}};
@@ -135,7 +139,7 @@ int main(int argc, char** argv) {
   try {
     if (a.command == "screenshot") {
       if (a.out.empty()) Usage("screenshot needs --out FILE.png");
-      ew::headless::WritePng(ew::headless::RenderWorkbench(a.project, a.width, a.height, AssetsDir()), a.out);
+      ew::headless::WritePng(ew::headless::RenderWorkbench(a.project, a.width, a.height, AssetsDir(), a.windows), a.out);
       return 0;
     }
     ew::io::Project project = ew::io::LoadProjectFile(a.project);

@@ -10,6 +10,7 @@
 #include "app.h"
 #include "figure_view.h"
 #include "gl_headers.h"
+#include "core/input_error.h"
 #include "io/project.h"
 #include "platform.h"
 
@@ -107,7 +108,8 @@ Image RenderFigure(const Figure& figure, int width, int height, const std::strin
   return img;
 }
 
-Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir) {
+Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
+                      const std::vector<std::pair<std::string, bool>>& windows) {
   OffscreenContext ctx(width, height);
   ui::App app({assets_dir, 1.0f, {{"OSMesa", std::to_string(OSMESA_MAJOR_VERSION) + "." +
                                                  std::to_string(OSMESA_MINOR_VERSION) + "." +
@@ -116,6 +118,10 @@ Image RenderWorkbench(const std::string& project_file, int width, int height, co
   app.Setup();
   ctx.InitBackend();
   if (!app.OpenProjectFile(project_file)) throw std::runtime_error(app.log().back().text);
+  for (const auto& [title, show] : windows)
+    if (!app.ShowWindow(title, show))
+      throw InputError(show ? "--show" : "--hide",
+                       "a window title (Project, Log, Bode plot, Study results, Mode shapes, ...)", title);
   for (const auto& s : app.project()->studies) app.RunStudyNow(s.name);
   return ctx.Run([&] { app.Frame(); }, 4);
 }

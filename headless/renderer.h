@@ -21,7 +21,10 @@ struct Image {
 Image RenderFigure(const Figure& figure, int width, int height, const std::string& assets_dir);
 
 /// Renders the whole workbench with `project_file` open (for the README screenshot).
-Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir);
+/// `windows` opens (true) or closes (false) windows by title first, e.g. {"Mode shapes", true};
+/// an unknown title throws ew::InputError.
+Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
+                      const std::vector<std::pair<std::string, bool>>& windows = {});
 
 /// Writes an image as PNG; throws ew::InputError naming the file when it cannot.
 void WritePng(const Image& image, const std::string& file);

@@ -176,9 +176,28 @@ bool App::OpenProjectFile(const std::string& path) {
   return OpenProjectText(text, fs::path(path).filename().string(), path);
 }
 
+std::string App::ApplyProjectText(const std::string& text) {
+  try {
+    io::Project p = io::ParseProject(text, project_name_);
+    project_ = std::move(p);
+    editor_text_ = io::SerializeProject(*project_);
+    editor_error_.clear();
+    results_.clear();
+    figure_states_.clear();
+    bode_dirty_ = true;
+    Log(LogLevel::kInfo, "applied edits to " + project_name_);
+    ProjectChanged();
+    return "";
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, std::string("edit not applied: ") + e.what());
+    return e.what();
+  }
+}
+
 std::string App::ProjectText() const { return project_ ? io::SerializeProject(*project_) : ""; }
 
 void App::ProjectChanged() {
+  mode_shapes_.Reset();
   if (project_ && !fixed_layout_) platform::Autosave(io::SerializeProject(*project_));
 }
 
@@ -341,6 +360,19 @@ void App::Frame() {
     ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.85f, (H - log_h) * 0.85f), ImGuiCond_FirstUseEver);
     ResultsView();
   }
+  {
+    // The structure editor and the mode shapes over the main area (beside the Project panel);
+    // both open: the editor above, the mode shapes below.
+    const float w = W - left_w, h = H - log_h, split = show_structure_ && show_mode_shapes_ ? 0.5f : 1.0f;
+    if (show_structure_)
+      structure_editor_.Draw(project(), &show_structure_,
+                             {ImVec2(o.x + left_w, o.y), ImVec2(w, h * split), cond, fixed_layout_, options_.ui_scale},
+                             [this](const std::string& text) { return ApplyProjectText(text); });
+    if (show_mode_shapes_)
+      mode_shapes_.Draw(project(), &show_mode_shapes_,
+                        {ImVec2(o.x + left_w, o.y + h * (1 - split)), ImVec2(w, h * split), cond, fixed_layout_,
+                         options_.ui_scale});
+  }
   if (show_solver_ && !fixed_layout_) SolverPanel();
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
@@ -355,8 +387,21 @@ std::vector<std::string> App::OpenWindows() const {
   if (show_log_) w.push_back("Log");
   if (show_bode_) w.push_back("Bode plot");
   if (show_results_) w.push_back("Study results");
+  if (show_mode_shapes_) w.push_back("Mode shapes");
+  if (show_structure_) w.push_back("Structure editor");
   if (show_about_) w.push_back("About eigenwork");
   return w;
+}
+
+bool App::ShowWindow(const std::string& title, bool show) {
+  const std::map<std::string, bool*> windows = {
+      {"Project", &show_project_}, {"Log", &show_log_}, {"Bode plot", &show_bode_},
+      {"Study results", &show_results_}, {"About eigenwork", &show_about_}, {"Mode shapes", &show_mode_shapes_},
+      {"Structure editor", &show_structure_}};
+  auto it = windows.find(title);
+  if (it == windows.end()) return false;
+  *it->second = show;
+  return true;
 }
 
 void App::MenuBar() {
@@ -392,6 +437,10 @@ void App::MenuBar() {
     ImGui::MenuItem("Project", nullptr, &show_project_);
     ImGui::MenuItem("Bode plot", nullptr, &show_bode_);
     ImGui::MenuItem("Study results", nullptr, &show_results_);
+    ImGui::MenuItem("Mode shapes", nullptr, &show_mode_shapes_);
+    Mark("View>Mode shapes");
+    ImGui::MenuItem("Structure editor", nullptr, &show_structure_);
+    Mark("View>Structure editor");
     ImGui::MenuItem("Log", nullptr, &show_log_);
     ImGui::MenuItem("Solver progress", nullptr, &show_solver_);
     ImGui::Separator();
@@ -468,19 +517,9 @@ void App::ProjectPanel() {
     float h = std::max(120.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 2.5f);
     ImGui::InputTextMultiline("##editor", &editor_text_, ImVec2(-1, h), ImGuiInputTextFlags_AllowTabInput);
     if (ImGui::Button("Apply")) {
-      try {
-        io::Project p = io::ParseProject(editor_text_, project_name_);
-        project_ = std::move(p);
-        editor_error_.clear();
-        results_.clear();
-        figure_states_.clear();
-        bode_dirty_ = true;
-        Log(LogLevel::kInfo, "applied edits to " + project_name_);
-        ProjectChanged();
-      } catch (const std::exception& e) {
-        editor_error_ = e.what();
-        Log(LogLevel::kError, std::string("edit not applied: ") + e.what());
-      }
+      const std::string text = editor_text_;  // kept as typed
+      editor_error_ = ApplyProjectText(text);
+      editor_text_ = text;
     }
     ImGui::SameLine();
     if (ImGui::Button("Revert")) { editor_text_ = io::SerializeProject(*project_); editor_error_.clear(); }

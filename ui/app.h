@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "figure_view.h"
+#include "mode_shape_view.h"
+#include "structure_editor.h"
 #include "io/project.h"
 #include "study/study.h"
 
@@ -94,6 +96,10 @@ class App {
   /// keeps the open project. Returns whether it was opened.
   bool OpenProjectText(const std::string& text, const std::string& name, const std::string& path = "");
   bool OpenProjectFile(const std::string& path);
+  /// Replaces the open project by an edited version of it (same file): returns "" when `text`
+  /// is a valid project and was applied (results are dropped), else the reason, and the open
+  /// project is kept.
+  std::string ApplyProjectText(const std::string& text);
   bool HasProject() const { return project_.has_value(); }
   const io::Project* project() const { return project_ ? &*project_ : nullptr; }
   std::string ProjectText() const;
@@ -116,6 +122,8 @@ class App {
   void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
   /// Which window the headless screenshot shows as the main view.
   void ShowBode(bool show) { show_bode_ = show; }
+  /// Opens or closes a window by its title (OpenWindows() lists the open ones); false if unknown.
+  bool ShowWindow(const std::string& title, bool show);
 
  private:
   void MenuBar();
@@ -159,6 +167,10 @@ class App {
     std::vector<double> it, cost, infeas;
   } last_solve_;
   bool fixed_layout_ = false;
+  ModeShapeView mode_shapes_;  // ui/mode_shape_view.h
+  bool show_mode_shapes_ = false;
+  StructureEditor structure_editor_;  // ui/structure_editor.h
+  bool show_structure_ = false;
   // native file dialog
   enum class DialogMode { kNone, kOpen, kSaveAs, kExport } dialog_ = DialogMode::kNone;
   std::string dialog_dir_, dialog_file_;

@@ -1,0 +1,80 @@
+// The structure editor: forms and drawings for the three structural model types (block with a
+// hole: parameters, live mesh preview, actuator and sensor picked by clicking a node; lumped
+// network: masses, springs, dampers, parameters, ground links, masses dragged in a drawing;
+// beam: elements, material, nodal masses, springs and supports).
+//
+// It edits a working copy of the project's "model" object. Every change is validated at once by
+// parsing the whole project with it (io::ParseProject), and the parser's reason is shown beside
+// the field it names; a valid edit is applied to the project when the field is left (or with
+// Apply, if auto-apply is off). An invalid edit is kept in the form for the user to fix, while
+// the project keeps its last valid model, as the JSON editor does.
+#pragma once
+
+#include <imgui.h>
+
+#include <functional>
+#include <string>
+
+#include "io/project.h"
+#include "mode_shape_view.h"  // ViewPlacement
+#include "structure/block_with_hole.h"
+
+namespace ew::ui {
+
+class StructureEditor {
+ public:
+  /// Replaces the open project by `project_text`; returns "" when applied, else the reason.
+  using ApplyFn = std::function<std::string(const std::string& project_text)>;
+
+  void Draw(const io::Project* project, bool* open, const ViewPlacement& placement, const ApplyFn& apply);
+
+  /// The working copy and its validation (for tests and the headless screenshot).
+  const io::Json& model() const { return model_; }
+  const std::string& error() const { return error_; }
+  const std::string& error_path() const { return error_path_; }
+
+ private:
+  // Working copy and validation.
+  void Sync(const io::Project& project);
+  void Edited(bool finished);
+  void Validate();
+  void ApplyNow();
+  void StatusBar();
+  bool HasError(const std::string& path) const;
+  void FieldError(const std::string& path);
+
+  // Widgets bound to the working copy; each validates on change and applies when finished.
+  bool Number(const char* label, const std::string& path, io::Json& obj, const char* key, double fallback,
+              const char* format = "%.6g", float width = 110.0f);
+  bool Integer(const char* label, const std::string& path, io::Json& obj, const char* key, int fallback, int step);
+  bool NumberOrName(const char* label, const std::string& path, io::Json& obj, const char* key);
+
+  void BlockEditor();
+  void BlockPreview(const structure::BlockWithHoleSpec& spec, ImVec2 size);
+  void LumpedEditor();
+  void LumpedLinks(const char* kind, const char* value_key, const char* unit);
+  void LumpedDrawing(ImVec2 size);
+  void BeamEditor();
+  void BeamDrawing(ImVec2 size);
+
+  const io::Project* project_ = nullptr;  // this frame's
+  const ApplyFn* apply_ = nullptr;
+  bool fixed_layout_ = false;
+  io::Json model_;        // working copy (may be invalid)
+  io::Json synced_;       // the project's model when model_ was taken from it or applied to it
+  bool have_model_ = false;
+  std::string error_, error_path_;  // validation of model_
+  std::string apply_error_;
+  bool pending_ = false;   // valid edits not applied yet
+  bool auto_apply_ = true;
+
+  // block
+  int pick_role_ = 1;      // a click on the preview sets 0: the actuator, 1: the sensor
+  structure::BlockWithHoleSpec last_block_;
+  bool have_block_ = false;
+  // lumped / beam drawings
+  int selected_ = -1;      // mass or node highlighted in the table
+  int dragging_ = -1;      // mass being dragged
+};
+
+}  // namespace ew::ui
