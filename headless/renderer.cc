@@ -44,11 +44,13 @@ class OffscreenContext {
     backend_ = true;
   }
   // Runs `frames` frames of `build`, returns the last frame's pixels.
-  Image Run(const std::function<void()>& build, int frames, const std::function<void()>& after = {}) {
+  Image Run(const std::function<void()>& build, int frames, const std::function<void()>& after = {},
+            const std::function<void(int)>& before = {}) {
     Image img;
     for (int f = 0; f < frames; ++f) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::GetIO().DisplaySize = ImVec2((float)w_, (float)h_);
+      if (before) before(f);
       ImGui::NewFrame();
       build();
       ImGui::Render();
@@ -108,22 +110,48 @@ Image RenderFigure(const Figure& figure, int width, int height, const std::strin
   return img;
 }
 
-Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
-                      const std::vector<std::pair<std::string, bool>>& windows) {
-  OffscreenContext ctx(width, height);
-  ui::App app({assets_dir, 1.0f, {{"OSMesa", std::to_string(OSMESA_MAJOR_VERSION) + "." +
-                                                 std::to_string(OSMESA_MINOR_VERSION) + "." +
-                                                 std::to_string(OSMESA_PATCH_VERSION)}}});
-  app.SetFixedLayout(true);
-  app.Setup();
-  ctx.InitBackend();
+namespace {
+
+ui::App::Options WorkbenchOptions(const std::string& assets_dir) {
+  return {assets_dir, 1.0f, {{"OSMesa", std::to_string(OSMESA_MAJOR_VERSION) + "." +
+                                            std::to_string(OSMESA_MINOR_VERSION) + "." +
+                                            std::to_string(OSMESA_PATCH_VERSION)}}};
+}
+
+void OpenWithWindows(ui::App& app, const std::string& project_file,
+                     const std::vector<std::pair<std::string, bool>>& windows) {
   if (!app.OpenProjectFile(project_file)) throw std::runtime_error(app.log().back().text);
   for (const auto& [title, show] : windows)
     if (!app.ShowWindow(title, show))
       throw InputError(show ? "--show" : "--hide",
-                       "a window title (Project, Log, Bode plot, Study results, Mode shapes, ...)", title);
+                       "a window title (Project, Log, Bode plot, Study results, Mode shapes, Structure editor, ...)",
+                       title);
+}
+
+}  // namespace
+
+Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
+                      const std::vector<std::pair<std::string, bool>>& windows) {
+  OffscreenContext ctx(width, height);
+  ui::App app(WorkbenchOptions(assets_dir));
+  app.SetFixedLayout(true);
+  app.Setup();
+  ctx.InitBackend();
+  OpenWithWindows(app, project_file, windows);
   for (const auto& s : app.project()->studies) app.RunStudyNow(s.name);
   return ctx.Run([&] { app.Frame(); }, 4);
+}
+
+Image DriveWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
+                     const std::vector<std::pair<std::string, bool>>& windows, int frames,
+                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input) {
+  OffscreenContext ctx(width, height);
+  ui::App app(WorkbenchOptions(assets_dir));
+  app.SetFixedLayout(true);
+  app.Setup();
+  ctx.InitBackend();
+  OpenWithWindows(app, project_file, windows);
+  return ctx.Run([&] { app.Frame(); }, frames, {}, [&](int f) { input(f, app, ImGui::GetIO()); });
 }
 
 void WritePng(const Image& image, const std::string& file) {

@@ -2,9 +2,12 @@
 // runners, a fixed number of frames, then the pixels.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "app.h"
 #include "plot/plot.h"
 #include "study/figure.h"
 
@@ -25,6 +28,13 @@ Image RenderFigure(const Figure& figure, int width, int height, const std::strin
 /// an unknown title throws ew::InputError.
 Image RenderWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
                       const std::vector<std::pair<std::string, bool>>& windows = {});
+
+/// Drives the workbench like a user: `project_file` open (its studies not run), `windows`
+/// toggled, then `frames` frames; before each, `input(frame, app, io)` may move the mouse, press
+/// buttons or type into ImGui's IO. Returns the last frame. For scripted UI tests.
+Image DriveWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
+                     const std::vector<std::pair<std::string, bool>>& windows, int frames,
+                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input);
 
 /// Writes an image as PNG; throws ew::InputError naming the file when it cannot.
 void WritePng(const Image& image, const std::string& file);

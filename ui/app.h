@@ -124,6 +124,8 @@ class App {
   void ShowBode(bool show) { show_bode_ = show; }
   /// Opens or closes a window by its title (OpenWindows() lists the open ones); false if unknown.
   bool ShowWindow(const std::string& title, bool show);
+  const StructureEditor& structure_editor() const { return structure_editor_; }
+  const ModeShapeView& mode_shape_view() const { return mode_shapes_; }
 
  private:
   void MenuBar();

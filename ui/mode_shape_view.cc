@@ -179,8 +179,13 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
       fo.factors.push_back(std::sin(2 * M_PI * s.rate_hz * ratio * time_));
     }
   }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (fo.columns == 0) {
+    fo.columns = ModeShapeColumns(*shapes_, (int)fo.modes.size(), fo.amplitude, avail.x, avail.y);
+    if (fo.columns != columns_shown_) figure_state_.fit = true, columns_shown_ = fo.columns;
+  }
   Figure fig = ModeShapesFigure(*shapes_, "", fo);
-  DrawFigure(fig, ImGui::GetContentRegionAvail(), !placement.fixed_layout, &figure_state_);
+  DrawFigure(fig, avail, !placement.fixed_layout, &figure_state_);
   ImGui::End();
 }
 

@@ -57,6 +57,7 @@ class ModeShapeView {
   Settings settings_;
   double time_ = 0.0;
   FigureViewState figure_state_;
+  int columns_shown_ = 0;  // automatic columns of the last frame (a change re-fits)
 };
 
 }  // namespace ew::ui

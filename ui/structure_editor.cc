@@ -54,13 +54,12 @@ std::string Num(double v) {
   return buf;
 }
 
-// World (m or drawing units, y up) to screen pixels with equal scales, fitted into a rectangle.
-struct Canvas {
-  ImVec2 min, max;
-  double x0 = 0, y0 = 0, scale = 1;  // world point (x0, y0) at the bottom-left of the fitted box
-
+// An equal-scale map fitted into a rectangle.
+struct Canvas : DrawingMap {
   static Canvas Fit(ImVec2 min, ImVec2 max, double xa, double xb, double ya, double yb, float margin) {
-    Canvas c{min, max};
+    Canvas c;
+    c.min = min;
+    c.max = max;
     const double w = std::max(1e-12, xb - xa), h = std::max(1e-12, yb - ya);
     const double sw = (max.x - min.x - 2 * margin) / w, sh = (max.y - min.y - 2 * margin) / h;
     c.scale = std::max(1e-9, std::min(sw, sh));
@@ -69,11 +68,7 @@ struct Canvas {
     c.y0 = ya - ((max.y - min.y) / c.scale - h) * 0.5;
     return c;
   }
-  ImVec2 P(double x, double y) const {
-    return ImVec2((float)(min.x + (x - x0) * scale), (float)(max.y - (y - y0) * scale));
-  }
-  double X(float px) const { return x0 + (px - min.x) / scale; }
-  double Y(float py) const { return y0 + (max.y - py) / scale; }
+  ImVec2 P(double x, double y) const { return ToScreen(x, y); }
 };
 
 void Zigzag(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float amp) {
@@ -228,6 +223,14 @@ void StructureEditor::ApplyNow() {
   }
 }
 
+bool StructureEditor::FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const {
+  auto it = field_rects_.find(path);
+  if (it == field_rects_.end()) return false;
+  *min = it->second.first;
+  *max = it->second.second;
+  return true;
+}
+
 bool StructureEditor::HasError(const std::string& path) const {
   if (error_path_.empty() || error_path_.compare(0, path.size(), path) != 0) return false;
   return error_path_.size() == path.size() || error_path_[path.size()] == '.' || error_path_[path.size()] == '[';
@@ -278,6 +281,7 @@ bool StructureEditor::Number(const char* label, const std::string& path, io::Jso
   if (bad) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.82f, 0.82f, 1.0f));
   ImGui::SetNextItemWidth(width);
   const bool changed = ImGui::InputDouble(label, &v, 0.0, 0.0, format);
+  field_rects_[path] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (bad) ImGui::PopStyleColor();
   if (changed) {
     obj[key] = v;
@@ -295,6 +299,7 @@ bool StructureEditor::Integer(const char* label, const std::string& path, io::Js
   if (bad) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.82f, 0.82f, 1.0f));
   ImGui::SetNextItemWidth(110);
   const bool changed = ImGui::InputInt(label, &v, step, step * 10);
+  field_rects_[path] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (bad) ImGui::PopStyleColor();
   if (changed) {
     obj[key] = v;
@@ -316,6 +321,7 @@ bool StructureEditor::NumberOrName(const char* label, const std::string& path, i
   if (bad) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.82f, 0.82f, 1.0f));
   ImGui::SetNextItemWidth(-FLT_MIN);
   const bool changed = ImGui::InputText(label, &text);
+  field_rects_[path] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (bad) ImGui::PopStyleColor();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a number, or the name of a parameter");
   if (changed) {
@@ -505,6 +511,7 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
   const ImVec2 b(a.x + size.x, a.y + size.y);
   dl->PushClipRect(a, b, true);
   const Canvas c = Canvas::Fit(a, b, 0, spec.Lx, 0, spec.Ly, 28.0f);
+  drawing_ = c;
   const double hx0 = g.hole_i0 * g.dx, hx1 = g.hole_i1 * g.dx, hy0 = g.hole_j0 * g.dy, hy1 = g.hole_j1 * g.dy;
   const bool has_hole = g.hole_i1 > g.hole_i0 && g.hole_j1 > g.hole_j0;
   dl->AddRectFilled(c.P(0, spec.Ly), c.P(spec.Lx, 0), kSolidFill);
@@ -798,6 +805,7 @@ void StructureEditor::LumpedDrawing(ImVec2 size) {
   static Canvas frozen;
   const Canvas c = dragging_ >= 0 ? frozen : Canvas::Fit(a, b, xa - 0.6, xb + 0.6, ya - 0.9, yb + 0.9, 10.0f);
   frozen = c;
+  drawing_ = c;
   const float half = (float)(0.18 * c.scale);  // half the side of a mass's square
   auto valid = [&](const io::Json& l, const char* end) {
     return l.contains(end) && l[end].is_number_integer() && l[end].get<int>() >= 0 && l[end].get<int>() < n;
@@ -1066,6 +1074,7 @@ void StructureEditor::BeamDrawing(ImVec2 size) {
   dl->PushClipRect(a, b, true);
   const double L = std::max(1e-9, xn.back());
   const Canvas c = Canvas::Fit(a, b, -0.08 * L, 1.08 * L, -0.25 * L, 0.25 * L, 10.0f);
+  drawing_ = c;
   const float u = (float)std::clamp(0.03 * L * c.scale, 6.0, 18.0);  // symbol size in pixels
   dl->AddLine(c.P(0, 0), c.P(L, 0), kEdge, 4.0f);
   auto node_of = [&](const io::Json& e) { return Int(e, "node", -1); };

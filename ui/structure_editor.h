@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include <functional>
+#include <map>
 #include <string>
 
 #include "io/project.h"
@@ -20,6 +21,17 @@
 #include "structure/block_with_hole.h"
 
 namespace ew::ui {
+
+/// World (m, or drawing units; y up) to screen pixels of an editor drawing, equal scales.
+struct DrawingMap {
+  ImVec2 min, max;                   // the drawing's screen rectangle
+  double x0 = 0, y0 = 0, scale = 0;  // world (x0, y0) at the bottom-left corner; pixels per unit
+  ImVec2 ToScreen(double x, double y) const {
+    return ImVec2((float)(min.x + (x - x0) * scale), (float)(max.y - (y - y0) * scale));
+  }
+  double X(float px) const { return x0 + (px - min.x) / scale; }
+  double Y(float py) const { return y0 + (max.y - py) / scale; }
+};
 
 class StructureEditor {
  public:
@@ -32,6 +44,10 @@ class StructureEditor {
   const io::Json& model() const { return model_; }
   const std::string& error() const { return error_; }
   const std::string& error_path() const { return error_path_; }
+  /// Where the last frame drew the model's picture (block preview, lumped or beam drawing), and
+  /// the screen rectangle of the field bound to a JSON path: what scripted UI tests click.
+  const DrawingMap& drawing() const { return drawing_; }
+  bool FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const;
 
  private:
   // Working copy and validation.
@@ -75,6 +91,8 @@ class StructureEditor {
   // lumped / beam drawings
   int selected_ = -1;      // mass or node highlighted in the table
   int dragging_ = -1;      // mass being dragged
+  DrawingMap drawing_;
+  std::map<std::string, std::pair<ImVec2, ImVec2>> field_rects_;
 };
 
 }  // namespace ew::ui

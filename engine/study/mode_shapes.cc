@@ -443,6 +443,43 @@ std::string ModeTitle(const ModeShapeSet& shapes, int r) {
   return t + buf;
 }
 
+namespace {
+
+// Axis limits of every panel: the undeformed drawing grown by the largest deformation.
+struct Limits {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+};
+Limits DrawingLimits(const ModeShapeSet& shapes, double amplitude) {
+  Limits b;
+  for (const auto& l : shapes.layers)
+    for (size_t k = 0; k < l.x.size(); ++k)
+      if (!std::isnan(l.x[k])) {
+        b.x0 = std::min(b.x0, l.x[k]); b.x1 = std::max(b.x1, l.x[k]);
+        b.y0 = std::min(b.y0, l.y[k]); b.y1 = std::max(b.y1, l.y[k]);
+      }
+  if (b.x0 > b.x1) b = {0, 1, 0, 1};
+  const double margin = 1.1 * std::fabs(amplitude * shapes.reference_length) + 0.02 * shapes.reference_length;
+  return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
+}
+
+}  // namespace
+
+int ModeShapeColumns(const ModeShapeSet& shapes, int panels, double amplitude, double width, double height) {
+  if (panels <= 1) return 1;
+  const Limits b = DrawingLimits(shapes, amplitude);
+  const double dw = b.x1 - b.x0, dh = b.y1 - b.y0;
+  int best = 1;
+  double best_scale = -1;
+  for (int c = 1; c <= panels; ++c) {
+    const int rows = (panels + c - 1) / c;
+    const double pw = width / c - 75.0, ph = height / rows - 70.0;
+    if (pw <= 0 || ph <= 0) continue;
+    const double scale = std::min(pw / dw, ph / dh);  // pixels per unit length
+    if (scale > best_scale * 1.02) best = c, best_scale = scale;  // fewer columns on a near tie
+  }
+  return best;
+}
+
 Figure ModeShapesFigure(const ModeShapeSet& shapes, const std::string& title, const ModeShapeFigureOptions& o) {
   Figure fig;
   fig.name = "mode_shapes";
@@ -452,17 +489,9 @@ Figure ModeShapesFigure(const ModeShapeSet& shapes, const std::string& title, co
   if (modes.empty())
     for (int r = 0; r < shapes.modes(); ++r) modes.push_back(r);
   const int n = (int)modes.size();
-  fig.columns = o.columns > 0 ? o.columns : n <= 4 ? std::max(1, n) : n <= 8 ? (n + 1) / 2 : 4;
+  fig.columns = o.columns > 0 ? o.columns : ModeShapeColumns(shapes, n, o.amplitude, 1000, 700);
   const double a = o.amplitude * shapes.reference_length;
-  // Limits: the undeformed drawing grown by the largest deformation, the same for every panel.
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const auto& l : shapes.layers)
-    for (size_t k = 0; k < l.x.size(); ++k)
-      if (!std::isnan(l.x[k])) {
-        x0 = std::min(x0, l.x[k]); x1 = std::max(x1, l.x[k]);
-        y0 = std::min(y0, l.y[k]); y1 = std::max(y1, l.y[k]);
-      }
-  const double margin = 1.1 * std::fabs(a) + 0.02 * shapes.reference_length;
+  const Limits lim = DrawingLimits(shapes, o.amplitude);
   auto shown = [&](const ShapeLayer& l) {
     if (l.x.empty()) return false;
     if (l.role == ShapeLayer::Role::kMesh) return o.mesh;
@@ -481,8 +510,8 @@ Figure ModeShapesFigure(const ModeShapeSet& shapes, const std::string& title, co
     p.y_label = shapes.y_label;
     p.equal_aspect = true;
     p.legend = false;  // a legend would hide part of the drawing; the figure title says it
-    p.x_limits = std::make_pair(x0 - margin, x1 + margin);
-    p.y_limits = std::make_pair(y0 - margin, y1 + margin);
+    p.x_limits = std::make_pair(lim.x0, lim.x1);
+    p.y_limits = std::make_pair(lim.y0, lim.y1);
     // Undeformed reference first (thesis A figure 6-5: red), then the deformed shape on top.
     for (const auto& l : shapes.layers) {
       if (!l.undeformed || !shown(l)) continue;

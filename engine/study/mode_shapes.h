@@ -77,8 +77,12 @@ struct ModeShapeFigureOptions {
   bool undeformed = true;  // the undeformed shape in red (thesis A figure 6-5)
   bool mesh = true;        // the interior element edges of the block
   bool io_points = true;   // actuator and sensor markers
-  int columns = 0;         // panels per row; 0: up to 4 side by side, 8 in two rows of 4
+  int columns = 0;         // panels per row; 0: ModeShapeColumns for a 1000 × 700 px figure
 };
+
+/// The number of panels per row that draws `panels` modes largest in a region of width × height
+/// pixels (each panel loses about 75 px to its y axis and 70 px to its title and x axis).
+int ModeShapeColumns(const ModeShapeSet& shapes, int panels, double amplitude, double width, double height);
 
 /// The figure `mode_shapes`: one panel per mode side by side, each titled with its mode number
 /// and frequency (ModeTitle), the deformed shape in blue over the undeformed one in red, equal

@@ -231,7 +231,8 @@ TEST(ModeShapes, ModalStudyDrawsOnePanelPerModeSideBySide) {
   const Figure* f = r.FindFigure("mode_shapes");
   ASSERT_NE(f, nullptr);
   ASSERT_EQ(f->panels.size(), 6u);
-  EXPECT_EQ(f->columns, 3);
+  // 6 long, flat drawings (12.3 x 3.3 m with margins) are largest on 1000 x 700 px in 2 columns.
+  EXPECT_EQ(f->columns, 2);
   EXPECT_FALSE(f->link_x);
   EXPECT_EQ(f->panels[0].title, "mode 1: 0.19065 rad/s (0.03034 Hz)");
   for (const Panel& panel : f->panels) {

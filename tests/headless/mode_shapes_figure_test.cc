@@ -1,5 +1,5 @@
 // The modal study's `mode_shapes` figure rendered offscreen (thesis A figure 6-5 on a coarse
-// mesh): 8 panels in 2 rows of 4, equal axis scales, the frequency in each title, and the
+// mesh): 8 panels in rows, equal axis scales, the frequency in each title, and the
 // rigid-body mode drawn where the axis mapping puts it (the deformed block in blue shifted right
 // of the red undeformed outline by the amplitude); the workbench's mode-shape viewer and the
 // CLI's PNG.
@@ -36,7 +36,17 @@ bool ColorNear(const headless::Image& img, ImVec2 p, Rgb c, int radius) {
       if (NearColor(PixelAt(img, (int)std::lround(p.x) + dx, (int)std::lround(p.y) + dy), c, 60)) return true;
   return false;
 }
-const Rgb kBlue{31, 119, 180}, kRed{214, 39, 40};
+const Rgb kBlue{31, 119, 180};
+// The thin red undeformed outline (214, 39, 40) antialiased over white: red clearly above green
+// and blue, whatever the coverage of the pixel.
+bool ReddishNear(const headless::Image& img, ImVec2 p, int radius) {
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx) {
+      Rgb c = PixelAt(img, (int)std::lround(p.x) + dx, (int)std::lround(p.y) + dy);
+      if (c.r > 200 && c.r - c.g > 50 && std::abs(c.g - c.b) < 30) return true;
+    }
+  return false;
+}
 
 StudyResult CoarseBlockModal() {
   io::Json doc = io::Json::parse(io::ReadTextFile(kAssets + "/examples/block_with_hole.json"));
@@ -58,21 +68,23 @@ TEST(HeadlessModeShapes, BlockFigureHasEightEqualAspectPanelsAndTheRigidBodyShif
   const Figure* fig = r.FindFigure("mode_shapes");
   ASSERT_NE(fig, nullptr);
   ASSERT_EQ(fig->panels.size(), 8u);
-  headless::Image img = headless::RenderFigure(*fig, 1400, 640, kAssets);
+  headless::Image img = headless::RenderFigure(*fig, 1000, 700, kAssets);
   ASSERT_EQ(img.plots.size(), 8u);
 
-  // 2 rows of 4, left to right.
+  // Rows of `columns` panels, left to right (3 x 3 fits the 0.6 x 0.3 m block best in 1000 x 700).
+  const int cols = fig->columns;
+  EXPECT_EQ(cols, 3);
   for (int k = 0; k < 8; ++k) {
     const plot::PlotInfo& q = img.plots[k];
-    EXPECT_NEAR(q.area_min.y, img.plots[k < 4 ? 0 : 4].area_min.y, 0.5f) << k;
-    if (k % 4) EXPECT_GT(q.area_min.x, img.plots[k - 1].area_max.x) << k;
+    EXPECT_NEAR(q.area_min.y, img.plots[k - k % cols].area_min.y, 0.5f) << k;
+    if (k % cols) EXPECT_GT(q.area_min.x, img.plots[k - 1].area_max.x) << k;
+    else if (k > 0) EXPECT_GT(q.area_min.y, img.plots[k - cols].area_max.y) << k;
     // Equal scales: metres per pixel alike on both axes.
     const double ux = (q.x_max - q.x_min) / (q.area_max.x - q.area_min.x);
     const double uy = (q.y_max - q.y_min) / (q.area_max.y - q.area_min.y);
     EXPECT_NEAR(ux / uy, 1.0, 1e-6) << k;
     EXPECT_EQ(q.title.rfind("mode " + std::to_string(k + 1) + ": ", 0), 0u) << q.title;
   }
-  EXPECT_GT(img.plots[4].area_min.y, img.plots[0].area_max.y);
   EXPECT_EQ(img.plots[0].title, "mode 1: rigid body");
   EXPECT_NE(img.plots[1].title.find(" rad/s ("), std::string::npos) << img.plots[1].title;
   EXPECT_NE(img.plots[1].title.find(" Hz)"), std::string::npos) << img.plots[1].title;
@@ -101,14 +113,15 @@ TEST(HeadlessModeShapes, BlockFigureHasEightEqualAspectPanelsAndTheRigidBodyShif
       if (std::hypot(p.x - m.x, p.y - m.y) < 9.0f) return true;
     return false;
   };
-  int checked = 0, blue_hits = 0, red_hits = 0, blue_at_undeformed_left = 0;
-  for (size_t k = 0; k < def->x.size(); k += 2) {
+  int checked = 0, blue_hits = 0, red_checked = 0, red_hits = 0, blue_at_undeformed_left = 0;
+  for (size_t k = 0; k < def->x.size(); ++k) {
     if (std::isnan(def->x[k]) || under_marker(q0.DataToPixel(def->x[k], def->y[k]))) continue;
     ++checked;
     blue_hits += ColorNear(img, q0.DataToPixel(def->x[k], def->y[k]), kBlue, 2);
     // The red outline shows except where the shifted block covers it (its right half).
     if (und->x[k] < 0.04) {
-      red_hits += ColorNear(img, q0.DataToPixel(und->x[k], und->y[k]), kRed, 2);
+      ++red_checked;
+      red_hits += ReddishNear(img, q0.DataToPixel(und->x[k], und->y[k]), 1);
       // At the undeformed left edge (mid height) nothing blue: the block moved away from it.
       if (und->y[k] > 0.05 && und->y[k] < 0.25)
         blue_at_undeformed_left += ColorNear(img, q0.DataToPixel(und->x[k], und->y[k]), kBlue, 1);
@@ -116,7 +129,8 @@ TEST(HeadlessModeShapes, BlockFigureHasEightEqualAspectPanelsAndTheRigidBodyShif
   }
   EXPECT_GT(checked, 40);
   EXPECT_EQ(blue_hits, checked) << "deformed outline missing at predicted pixels";
-  EXPECT_GT(red_hits, 5);
+  EXPECT_GT(red_checked, 20);
+  EXPECT_EQ(red_hits, red_checked) << "undeformed outline missing at predicted pixels";
   EXPECT_EQ(blue_at_undeformed_left, 0);
 
   // A flexible mode: the panel is not blank (the mesh lines and outline in blue).
