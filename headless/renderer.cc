@@ -144,10 +144,11 @@ Image RenderWorkbench(const std::string& project_file, int width, int height, co
 
 Image DriveWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
                      const std::vector<std::pair<std::string, bool>>& windows, int frames,
-                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input) {
+                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input,
+                     bool fixed_layout) {
   OffscreenContext ctx(width, height);
   ui::App app(WorkbenchOptions(assets_dir));
-  app.SetFixedLayout(true);
+  app.SetFixedLayout(fixed_layout);
   app.Setup();
   ctx.InitBackend();
   OpenWithWindows(app, project_file, windows);

@@ -32,9 +32,11 @@ Image RenderWorkbench(const std::string& project_file, int width, int height, co
 /// Drives the workbench like a user: `project_file` open (its studies not run), `windows`
 /// toggled, then `frames` frames; before each, `input(frame, app, io)` may move the mouse, press
 /// buttons or type into ImGui's IO. Returns the last frame. For scripted UI tests.
+/// `fixed_layout` false runs the workbench as interactively (computations on their threads).
 Image DriveWorkbench(const std::string& project_file, int width, int height, const std::string& assets_dir,
                      const std::vector<std::pair<std::string, bool>>& windows, int frames,
-                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input);
+                     const std::function<void(int frame, ui::App& app, ImGuiIO& io)>& input,
+                     bool fixed_layout = true);
 
 /// Writes an image as PNG; throws ew::InputError naming the file when it cannot.
 void WritePng(const Image& image, const std::string& file);

@@ -184,8 +184,8 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
     fo.columns = ModeShapeColumns(*shapes_, (int)fo.modes.size(), fo.amplitude, avail.x, avail.y);
     if (fo.columns != columns_shown_) figure_state_.fit = true, columns_shown_ = fo.columns;
   }
-  Figure fig = ModeShapesFigure(*shapes_, "", fo);
-  DrawFigure(fig, avail, !placement.fixed_layout, &figure_state_);
+  last_figure_ = ModeShapesFigure(*shapes_, "", fo);
+  DrawFigure(last_figure_, avail, !placement.fixed_layout, &figure_state_);
   ImGui::End();
 }
 

@@ -44,6 +44,8 @@ class ModeShapeView {
   };
   Settings& settings() { return settings_; }
   const ModeShapeSet* shapes() const { return shapes_.get(); }
+  /// The figure drawn in the last frame (what tests read the animation from).
+  const Figure& last_figure() const { return last_figure_; }
 
  private:
   void Start(const io::Project& project, bool inline_now);
@@ -58,6 +60,7 @@ class ModeShapeView {
   double time_ = 0.0;
   FigureViewState figure_state_;
   int columns_shown_ = 0;  // automatic columns of the last frame (a change re-fits)
+  Figure last_figure_;
 };
 
 }  // namespace ew::ui

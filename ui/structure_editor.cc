@@ -54,6 +54,27 @@ std::string Num(double v) {
   return buf;
 }
 
+// The model without empty arrays and objects: the forms create empty lists to show (dampers,
+// parameters), which do not make a model different from the project's.
+io::Json Normalized(const io::Json& j) {
+  if (j.is_object()) {
+    io::Json out = io::Json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      io::Json v = Normalized(it.value());
+      if ((v.is_array() || v.is_object()) && v.empty()) continue;
+      out[it.key()] = std::move(v);
+    }
+    return out;
+  }
+  if (j.is_array()) {
+    io::Json out = io::Json::array();
+    for (const auto& v : j) out.push_back(Normalized(v));
+    return out;
+  }
+  return j;
+}
+bool SameModel(const io::Json& a, const io::Json& b) { return Normalized(a) == Normalized(b); }
+
 // An equal-scale map fitted into a rectangle.
 struct Canvas : DrawingMap {
   static Canvas Fit(ImVec2 min, ImVec2 max, double xa, double xb, double ya, double yb, float margin) {
@@ -208,7 +229,7 @@ void StructureEditor::Validate() {
 
 void StructureEditor::Edited(bool finished) {
   Validate();
-  pending_ = model_ != synced_;
+  pending_ = !SameModel(model_, synced_);
   if (finished && auto_apply_ && error_.empty() && pending_) ApplyNow();
 }
 
@@ -265,7 +286,7 @@ void StructureEditor::StatusBar() {
   if (ImGui::Button("Apply")) ApplyNow();
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::BeginDisabled(model_ == synced_);
+  ImGui::BeginDisabled(SameModel(model_, synced_));
   if (ImGui::Button("Revert")) {
     model_ = synced_;
     Edited(false);

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -151,6 +153,32 @@ TEST(HeadlessModeShapes, WorkbenchViewerDrawsOnePanelPerMode) {
   ASSERT_EQ(titles.size(), 6u);  // the cantilever's 6 modes, all shown by default
   EXPECT_EQ(titles[0], "mode 1: 0.19065 rad/s (0.03034 Hz)");
   EXPECT_EQ(titles[5].rfind("mode 6: 28.615 rad/s", 0), 0u) << titles[5];
+}
+
+TEST(HeadlessModeShapes, InteractiveViewerComputesOffTheFrameAndAnimates) {
+  // Not the screenshot layout: the modes are computed on a thread while frames go on.
+  int first_frame_with_shapes = -1;
+  std::vector<double> tip;  // mode 1's deformed free-end deflection, frame by frame
+  headless::DriveWorkbench(kAssets + "/examples/cantilever_3el.json", 1400, 800, kAssets,
+                           {{"Mode shapes", true}, {"Bode plot", false}}, 40,
+                           [&](int f, ui::App& app, ImGuiIO& io) {
+    io.DeltaTime = 0.1f;  // 0.5 Hz viewing rate: a 20-frame period
+    if (app.mode_shape_view().shapes() && first_frame_with_shapes < 0) first_frame_with_shapes = f;
+    if (first_frame_with_shapes < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const Figure& fig = app.mode_shape_view().last_figure();
+    if (!fig.panels.empty())
+      for (const Series& s : fig.panels[0].series)
+        if (s.label == "deformed##d_beam") tip.push_back(s.y.front());
+  }, /*fixed_layout=*/false);
+  EXPECT_GT(first_frame_with_shapes, 0);  // frame 0 shows "computing modes..."
+  EXPECT_LT(first_frame_with_shapes, 30);
+  // The free end swings as 0.15 x 9 m x sin(2 pi 0.5 Hz t): both signs, never beyond 1.35 m.
+  ASSERT_GE(tip.size(), 10u);
+  double lo = 0, hi = 0;
+  for (double y : tip) lo = std::min(lo, y), hi = std::max(hi, y);
+  EXPECT_LE(std::max(-lo, hi), 1.35 + 1e-6);  // the slider holds a float
+  EXPECT_GT(hi, 0.9 * 1.35);
+  EXPECT_LT(lo, -0.9 * 1.35);
 }
 
 TEST(HeadlessModeShapes, UnknownWindowTitleIsAnInputError) {
