@@ -37,8 +37,10 @@ class BackgroundTask {
   }
   ~BackgroundTask() {
     if (!thread_.joinable()) return;
-    if (state_->done.load()) thread_.join();
-    else thread_.detach();  // the state is shared with the thread, which owns its inputs
+    if (state_->done.load())
+      thread_.join();
+    else
+      thread_.detach();  // the state is shared with the thread, which owns its inputs
   }
   BackgroundTask(const BackgroundTask&) = delete;
   BackgroundTask& operator=(const BackgroundTask&) = delete;

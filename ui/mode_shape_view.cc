@@ -97,8 +97,9 @@ void ModeShapeView::Controls() {
   ImGui::SameLine();
   ImGui::Checkbox("rates ~ frequency", &s.relative_rates);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Each mode moves at a rate proportional to its frequency; the lowest shown\n"
-                      "flexible mode moves at the viewing rate");
+    ImGui::SetTooltip(
+        "Each mode moves at a rate proportional to its frequency; the lowest shown\n"
+        "flexible mode moves at the viewing rate");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
   if (ImGui::SliderInt("columns", &s.columns, 0, 8, s.columns == 0 ? "auto" : "%d")) figure_state_.fit = true;
@@ -119,16 +120,19 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
     return;
   }
   if (task_ && task_->Done()) {
-    if (task_->Value()) shapes_ = *task_->Value();
-    else error_ = task_->Error();
+    if (task_->Value())
+      shapes_ = *task_->Value();
+    else
+      error_ = task_->Error();
     task_.reset();
   }
   if (!shapes_ && !task_ && error_.empty()) {
     if (placement.fixed_layout) {
       Start(*project, true);
     } else if (IsLarge(*project) && !requested_) {
-      ImGui::TextWrapped("Large finite-element model: the modes take a few seconds to compute (off the UI "
-                         "thread; quick if the modal study ran already).");
+      ImGui::TextWrapped(
+          "Large finite-element model: the modes take a few seconds to compute (off the UI "
+          "thread; quick if the modal study ran already).");
       if (ImGui::Button("Compute modes")) {
         requested_ = true;
         Start(*project, false);
@@ -175,7 +179,8 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
   if (animate) {
     time_ += ImGui::GetIO().DeltaTime;
     for (int r : fo.modes) {
-      const double ratio = s.relative_rates && omega_ref > 0 && shapes_->omega[r] > 0 ? shapes_->omega[r] / omega_ref : 1.0;
+      const double ratio =
+          s.relative_rates && omega_ref > 0 && shapes_->omega[r] > 0 ? shapes_->omega[r] / omega_ref : 1.0;
       fo.factors.push_back(std::sin(2 * M_PI * s.rate_hz * ratio * time_));
     }
   }

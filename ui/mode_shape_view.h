@@ -19,9 +19,9 @@ namespace ew::ui {
 
 /// Where a view window goes and how it behaves this frame.
 struct ViewPlacement {
-  ImVec2 pos, size;            // default rectangle (screen pixels)
+  ImVec2 pos, size;  // default rectangle (screen pixels)
   ImGuiCond cond = ImGuiCond_FirstUseEver;
-  bool fixed_layout = false;   // headless screenshot: no animation, compute inline
+  bool fixed_layout = false;  // headless screenshot: no animation, compute inline
   float ui_scale = 1.0f;
 };
 
@@ -36,11 +36,11 @@ class ModeShapeView {
   struct Settings {
     float amplitude = -1.0f;  // fraction of the reference length; < 0: the set's default
     bool animate = true;
-    float rate_hz = 0.5f;          // viewing rate of the animation (screen cycles per second)
-    bool relative_rates = false;   // modes move at rates proportional to their frequencies
+    float rate_hz = 0.5f;         // viewing rate of the animation (screen cycles per second)
+    bool relative_rates = false;  // modes move at rates proportional to their frequencies
     bool undeformed = true, mesh = true, io_points = true;
-    int columns = 0;               // 0: automatic
-    std::vector<bool> shown;       // per mode; empty: the first up to 8
+    int columns = 0;          // 0: automatic
+    std::vector<bool> shown;  // per mode; empty: the first up to 8
   };
   Settings& settings() { return settings_; }
   const ModeShapeSet* shapes() const { return shapes_.get(); }

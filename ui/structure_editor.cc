@@ -117,10 +117,11 @@ void Dashpot(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float w) {
   const ImVec2 t((b.x - a.x) / len, (b.y - a.y) / len), n(-t.y, t.x);
   const ImVec2 m0(a.x + t.x * len * 0.4f, a.y + t.y * len * 0.4f), m1(a.x + t.x * len * 0.6f, a.y + t.y * len * 0.6f);
   dl->AddLine(a, m1, col, 1.5f);
-  dl->AddLine(ImVec2(m1.x + n.x * w * 0.6f, m1.y + n.y * w * 0.6f), ImVec2(m1.x - n.x * w * 0.6f, m1.y - n.y * w * 0.6f),
-              col, 1.5f);
+  dl->AddLine(ImVec2(m1.x + n.x * w * 0.6f, m1.y + n.y * w * 0.6f),
+              ImVec2(m1.x - n.x * w * 0.6f, m1.y - n.y * w * 0.6f), col, 1.5f);
   const ImVec2 c0(m0.x + n.x * w, m0.y + n.y * w), c1(m0.x - n.x * w, m0.y - n.y * w);
-  const ImVec2 e0(c0.x + t.x * len * 0.3f, c0.y + t.y * len * 0.3f), e1(c1.x + t.x * len * 0.3f, c1.y + t.y * len * 0.3f);
+  const ImVec2 e0(c0.x + t.x * len * 0.3f, c0.y + t.y * len * 0.3f),
+      e1(c1.x + t.x * len * 0.3f, c1.y + t.y * len * 0.3f);
   dl->AddLine(e0, c0, col, 1.5f);
   dl->AddLine(c0, c1, col, 1.5f);
   dl->AddLine(c1, e1, col, 1.5f);
@@ -263,7 +264,7 @@ void StructureEditor::FieldError(const std::string& path) {
   std::string msg = error_;
   if (msg.compare(0, error_path_.size() + 2, error_path_ + ": ") == 0) msg = msg.substr(error_path_.size() + 2);
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
+  ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
   ImGui::TextWrapped("%s", msg.c_str());
   ImGui::PopTextWrapPos();
   ImGui::PopStyleColor();
@@ -313,8 +314,8 @@ bool StructureEditor::Number(const char* label, const std::string& path, io::Jso
   return changed;
 }
 
-bool StructureEditor::Integer(const char* label, const std::string& path, io::Json& obj, const char* key,
-                              int fallback, int step) {
+bool StructureEditor::Integer(const char* label, const std::string& path, io::Json& obj, const char* key, int fallback,
+                              int step) {
   int v = obj.contains(key) && obj[key].is_number_integer() ? obj[key].get<int>() : fallback;
   const bool bad = HasError(path);
   if (bad) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(1.0f, 0.82f, 0.82f, 1.0f));
@@ -378,9 +379,12 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
   Sync(*project);
   StatusBar();
   const std::string type = Str(model_, "type", "");
-  if (type == "block_with_hole") BlockEditor();
-  else if (type == "lumped") LumpedEditor();
-  else if (type == "beam") BeamEditor();
+  if (type == "block_with_hole")
+    BlockEditor();
+  else if (type == "lumped")
+    LumpedEditor();
+  else if (type == "beam")
+    BeamEditor();
   ImGui::End();
   apply_ = nullptr;
 }
@@ -428,8 +432,10 @@ void StructureEditor::BlockEditor() {
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("Multiples of %.4g %% fall on the grid (thesis A eq. (6-3)-(6-6): 200 / (n - 1));\n"
-                        "-/+ step by that much.", rs);
+      ImGui::SetTooltip(
+          "Multiples of %.4g %% fall on the grid (thesis A eq. (6-3)-(6-6): 200 / (n - 1));\n"
+          "-/+ step by that much.",
+          rs);
   };
   hole("Hx [% of Lx]", "Hx_percent", d.Hx_percent, nx);
   hole("Hy [% of Ly]", "Hy_percent", d.Hy_percent, ny);
@@ -441,8 +447,7 @@ void StructureEditor::BlockEditor() {
     const char* name;
     double E, nu, rho;
   };
-  static const Preset kPresets[] = {{"steel (thesis A Table 6-1)", 210e9, 0.33, 7000},
-                                    {"aluminium", 70e9, 0.33, 2700}};
+  static const Preset kPresets[] = {{"steel (thesis A Table 6-1)", 210e9, 0.33, 7000}, {"aluminium", 70e9, 0.33, 2700}};
   const double E = Dbl(b, "E", d.material.E), nu = Dbl(b, "nu", d.material.nu), rho = Dbl(b, "rho", d.material.rho);
   const char* current = "custom";
   for (const auto& pr : kPresets)
@@ -486,8 +491,8 @@ void StructureEditor::BlockEditor() {
     ImGui::Text("sensor at %s", b.contains("sensor_at") ? b["sensor_at"].dump().c_str() : "?");
     FieldError(p + ".sensor_at");
   }
-  ImGui::Text("actuator at %s", b.contains("actuator_at") ? b["actuator_at"].dump().c_str()
-                                                          : "the middle of the left edge (figure 6-1)");
+  ImGui::Text("actuator at %s",
+              b.contains("actuator_at") ? b["actuator_at"].dump().c_str() : "the middle of the left edge (figure 6-1)");
   if (b.contains("actuator_at")) {
     ImGui::SameLine();
     if (ImGui::SmallButton("default")) {
@@ -512,15 +517,18 @@ void StructureEditor::BlockEditor() {
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("##block_preview", ImVec2(0, 0), true);
-  if (have_block_) BlockPreview(last_block_, ImGui::GetContentRegionAvail());
-  else ImGui::TextDisabled("No valid block yet: fix the fields on the left.");
+  if (have_block_)
+    BlockPreview(last_block_, ImGui::GetContentRegionAvail());
+  else
+    ImGui::TextDisabled("No valid block yet: fix the fields on the left.");
   ImGui::EndChild();
 }
 
 void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImVec2 size) {
   const structure::BlockGrid g = structure::BlockWithHoleGrid(spec);
   const bool stale = !error_.empty() && HasError("model.block");
-  ImGui::TextDisabled("%s", stale ? "Preview of the last valid values." : "Click a node to place the actuator or the sensor.");
+  ImGui::TextDisabled(
+      "%s", stale ? "Preview of the last valid values." : "Click a node to place the actuator or the sensor.");
   const ImVec2 a = ImGui::GetCursorScreenPos();
   size = ImGui::GetContentRegionAvail();
   size.x = std::max(size.x, 120.0f);
@@ -584,8 +592,10 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
       ImGui::SetTooltip("node (%d, %d) at x = %.6g m, y = %.6g m\nclick: the %s goes here", n % g.nx, n / g.nx, at.x(),
                         at.y(), pick_role_ == 0 ? "actuator (force in x)" : "sensor (u)");
       if (clicked) {
-        if (pick_role_ == 0) io::SetBlockActuatorAt(model_, at.x(), at.y());
-        else io::SetBlockSensorAt(model_, at.x(), at.y());
+        if (pick_role_ == 0)
+          io::SetBlockActuatorAt(model_, at.x(), at.y());
+        else
+          io::SetBlockSensorAt(model_, at.x(), at.y());
         Edited(true);
       }
     }
@@ -653,7 +663,8 @@ void StructureEditor::LumpedLinks(const char* kind, const char* value_key, const
   }
   const std::string add = std::string("Add ") + (std::string(kind) == "springs" ? "spring" : "damper");
   if (ImGui::Button(add.c_str()) && n > 0) {
-    io::AddLumpedLink(model_, kind, n > 1 ? n - 2 : 0, n > 1 ? n - 1 : -1, std::string(kind) == "springs" ? 1000.0 : 1.0);
+    io::AddLumpedLink(model_, kind, n > 1 ? n - 2 : 0, n > 1 ? n - 1 : -1,
+                      std::string(kind) == "springs" ? 1000.0 : 1.0);
     Edited(true);
   }
 }
@@ -762,7 +773,8 @@ void StructureEditor::LumpedEditor() {
       static std::map<ImGuiID, std::string> coef_text;
       const ImGuiID id = ImGui::GetID("##coef");
       std::string& t = coef_text[id];
-      if (ImGui::GetActiveID() != id) t = NumberListText((par.contains("coefficients") ? par["coefficients"] : io::Json::array()));
+      if (ImGui::GetActiveID() != id)
+        t = NumberListText((par.contains("coefficients") ? par["coefficients"] : io::Json::array()));
       ImGui::SetNextItemWidth(150);
       if (ImGui::InputText("##coef", &t)) par["coefficients"] = ParseNumberList(t), Edited(false);
       if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
@@ -843,14 +855,18 @@ void StructureEditor::LumpedDrawing(ImVec2 size) {
         const float off = 0.15f * grounds[i]++ + (damper ? 0.25f : 0.0f);
         const ImVec2 g = c.P(pos[i].x + off, pos[i].y - 0.65);
         const ImVec2 top = c.P(pos[i].x + off, pos[i].y);
-        if (damper) Dashpot(dl, ImVec2(top.x, top.y + half), g, kSpring, half * 0.35f);
-        else Zigzag(dl, ImVec2(top.x, top.y + half), g, kSpring, half * 0.35f);
+        if (damper)
+          Dashpot(dl, ImVec2(top.x, top.y + half), g, kSpring, half * 0.35f);
+        else
+          Zigzag(dl, ImVec2(top.x, top.y + half), g, kSpring, half * 0.35f);
         Ground(dl, g, half * 0.8f);
       } else if (valid(l, "j")) {
         const int j = l["j"].get<int>();
         const ImVec2 pj = c.P(pos[j].x, pos[j].y - shift);
-        if (damper) Dashpot(dl, pi, pj, kSpring, half * 0.35f);
-        else Zigzag(dl, pi, pj, kSpring, half * 0.35f);
+        if (damper)
+          Dashpot(dl, pi, pj, kSpring, half * 0.35f);
+        else
+          Zigzag(dl, pi, pj, kSpring, half * 0.35f);
       }
     }
   };
@@ -876,7 +892,8 @@ void StructureEditor::LumpedDrawing(ImVec2 size) {
     const std::string name = Str(masses[i], "name", "m" + std::to_string(i + 1));
     const ImVec2 ts = ImGui::CalcTextSize(name.c_str());
     dl->AddText(ImVec2(q.x - ts.x * 0.5f, q.y - ts.y * 0.5f), kEdge, name.c_str());
-    if (has_channel("actuators", i)) Arrow(dl, ImVec2(q.x - half - 28, q.y - half * 0.5f), ImVec2(q.x - half, q.y - half * 0.5f), kActuator);
+    if (has_channel("actuators", i))
+      Arrow(dl, ImVec2(q.x - half - 28, q.y - half * 0.5f), ImVec2(q.x - half, q.y - half * 0.5f), kActuator);
     if (has_channel("sensors", i)) dl->AddCircleFilled(ImVec2(q.x + half * 0.6f, q.y - half * 0.6f), 4.0f, kSensor);
   }
   if (hovered && under >= 0 && dragging_ < 0) {
@@ -1026,9 +1043,9 @@ void StructureEditor::BeamEditor() {
       double vals[4] = {ms ? Dbl(*ms, "mass", 0.0) : 0.0, ms ? Dbl(*ms, "rotational_inertia", 0.0) : 0.0,
                         sp ? Dbl(*sp, "translational", 0.0) : 0.0, sp ? Dbl(*sp, "rotational", 0.0) : 0.0};
       const long mk = entry_index("masses", node), sk = entry_index("springs", node);
-      const std::string paths[4] = {Index(p + ".masses", mk) + ".mass", Index(p + ".masses", mk) + ".rotational_inertia",
-                                    Index(p + ".springs", sk) + ".translational",
-                                    Index(p + ".springs", sk) + ".rotational"};
+      const std::string paths[4] = {
+          Index(p + ".masses", mk) + ".mass", Index(p + ".masses", mk) + ".rotational_inertia",
+          Index(p + ".springs", sk) + ".translational", Index(p + ".springs", sk) + ".rotational"};
       for (int q = 0; q < 4; ++q) {
         ImGui::TableNextColumn();
         const bool bad = (q < 2 ? mk : sk) >= 0 && HasError(paths[q]);
@@ -1037,8 +1054,10 @@ void StructureEditor::BeamEditor() {
         const bool changed = ImGui::InputDouble(("##v" + std::to_string(q)).c_str(), &vals[q], 0, 0, "%.6g");
         if (bad) ImGui::PopStyleColor();
         if (changed) {
-          if (q < 2) io::SetBeamNodeMass(model_, node, vals[0], vals[1]);
-          else io::SetBeamNodeSpring(model_, node, vals[2], vals[3]);
+          if (q < 2)
+            io::SetBeamNodeMass(model_, node, vals[0], vals[1]);
+          else
+            io::SetBeamNodeSpring(model_, node, vals[2], vals[3]);
           Edited(false);
         }
         if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
@@ -1080,8 +1099,10 @@ void StructureEditor::BeamDrawing(ImVec2 size) {
   const io::Json& beam = model_["beam"];
   const io::Json& els = beam["elements"];
   std::vector<double> xn = {0.0};
-  for (const auto& e : els) xn.push_back(xn.back() + (e.contains("length") && e["length"].is_number() && e["length"].get<double>() > 0
-                                                        ? e["length"].get<double>() : 1.0));
+  for (const auto& e : els)
+    xn.push_back(xn.back() + (e.contains("length") && e["length"].is_number() && e["length"].get<double>() > 0
+                                  ? e["length"].get<double>()
+                                  : 1.0));
   const int nodes = (int)xn.size();
   ImGui::TextDisabled("Node 0 on the left; click a node to find it in the table.");
   const ImVec2 a = ImGui::GetCursorScreenPos();

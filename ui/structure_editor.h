@@ -76,21 +76,21 @@ class StructureEditor {
   const io::Project* project_ = nullptr;  // this frame's
   const ApplyFn* apply_ = nullptr;
   bool fixed_layout_ = false;
-  io::Json model_;        // working copy (may be invalid)
-  io::Json synced_;       // the project's model when model_ was taken from it or applied to it
+  io::Json model_;   // working copy (may be invalid)
+  io::Json synced_;  // the project's model when model_ was taken from it or applied to it
   bool have_model_ = false;
   std::string error_, error_path_;  // validation of model_
   std::string apply_error_;
-  bool pending_ = false;   // valid edits not applied yet
+  bool pending_ = false;  // valid edits not applied yet
   bool auto_apply_ = true;
 
   // block
-  int pick_role_ = 1;      // a click on the preview sets 0: the actuator, 1: the sensor
+  int pick_role_ = 1;  // a click on the preview sets 0: the actuator, 1: the sensor
   structure::BlockWithHoleSpec last_block_;
   bool have_block_ = false;
   // lumped / beam drawings
-  int selected_ = -1;      // mass or node highlighted in the table
-  int dragging_ = -1;      // mass being dragged
+  int selected_ = -1;  // mass or node highlighted in the table
+  int dragging_ = -1;  // mass being dragged
   DrawingMap drawing_;
   std::map<std::string, std::pair<ImVec2, ImVec2>> field_rects_;
 };

@@ -39,8 +39,10 @@ long DofOf(const Json& entry) {
   return IsIndex(d) ? d.get<long>() : -1;
 }
 void SetDof(Json& entry, long dof) {
-  if (entry.is_object()) entry["dof"] = dof;
-  else entry = dof;
+  if (entry.is_object())
+    entry["dof"] = dof;
+  else
+    entry = dof;
 }
 
 // Drops the channels whose dof `drop(dof)` says, and renumbers the rest by `map(dof)`.
@@ -52,8 +54,10 @@ void RemapChannels(Json& model, const char* list_key, const char* names_key, Dro
   for (size_t k = list.size(); k-- > 0;) {
     const long d = DofOf(list[k]);
     if (d < 0) continue;
-    if (drop(d)) EraseChannel(model, list, k, names_key);
-    else SetDof(list[k], map(d));
+    if (drop(d))
+      EraseChannel(model, list, k, names_key);
+    else
+      SetDof(list[k], map(d));
   }
 }
 
@@ -66,8 +70,10 @@ void SetChannel(Json& model, const char* list_key, const char* names_key, long d
       return;  // already there
     }
   if (!on) return;
-  if (sensor) list.push_back(Json{{"dof", dof}});
-  else list.push_back(dof);
+  if (sensor)
+    list.push_back(Json{{"dof", dof}});
+  else
+    list.push_back(dof);
   AppendName(model, names_key, name);
 }
 
@@ -107,8 +113,10 @@ void RemoveLumpedMass(Json& model, int i) {
       for (const char* end : {"i", "j"}) {
         if (!l.contains(end) || !IsIndex(l[end])) continue;
         const int v = l[end].get<int>();
-        if (v == i) touches = true;
-        else if (v > i) l[end] = v - 1;
+        if (v == i)
+          touches = true;
+        else if (v > i)
+          l[end] = v - 1;
       }
       if (touches) links.erase(k);
     }
@@ -157,8 +165,10 @@ void RemoveBeamElement(Json& model, int e) {
     for (size_t k = list.size(); k-- > 0;) {
       if (!list[k].is_object() || !IsIndex(list[k].value("node", Json()))) continue;
       const int n = list[k]["node"].get<int>();
-      if (n == gone) list.erase(k);
-      else if (n > gone) list[k]["node"] = n - 1;
+      if (n == gone)
+        list.erase(k);
+      else if (n > gone)
+        list[k]["node"] = n - 1;
     }
   }
   auto drop = [gone](long d) { return d / 2 == gone; };
@@ -174,8 +184,10 @@ void SetBeamSupport(Json& model, int node, const std::string& kind) {
     if (it != list.end()) list.erase(it);
     return;
   }
-  if (it != list.end()) (*it)["kind"] = kind;
-  else list.push_back(Json{{"node", node}, {"kind", kind}});
+  if (it != list.end())
+    (*it)["kind"] = kind;
+  else
+    list.push_back(Json{{"node", node}, {"kind", kind}});
 }
 
 void SetBeamNodeMass(Json& model, int node, double mass, double rotational_inertia) {
@@ -186,8 +198,10 @@ void SetBeamNodeMass(Json& model, int node, double mass, double rotational_inert
     return;
   }
   Json m = {{"node", node}, {"mass", mass}, {"rotational_inertia", rotational_inertia}};
-  if (it != list.end()) *it = m;
-  else list.push_back(m);
+  if (it != list.end())
+    *it = m;
+  else
+    list.push_back(m);
 }
 
 void SetBeamNodeSpring(Json& model, int node, double translational, double rotational) {
@@ -198,8 +212,10 @@ void SetBeamNodeSpring(Json& model, int node, double translational, double rotat
     return;
   }
   Json s = {{"node", node}, {"translational", translational}, {"rotational", rotational}};
-  if (it != list.end()) *it = s;
-  else list.push_back(s);
+  if (it != list.end())
+    *it = s;
+  else
+    list.push_back(s);
 }
 
 void SetBeamActuator(Json& model, int node, bool on) {

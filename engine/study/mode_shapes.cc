@@ -122,8 +122,8 @@ ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const io::Str
                          const ModeShapeOptions& o) {
   const int nx = spec.nx, ny = spec.ny, nxe = nx - 1, nye = ny - 1;
   if ((long)a.block_solid.size() != (long)nxe * nye || (long)a.full_to_free.size() != 2L * nx * ny)
-    throw InputError("model.block", "an analysis of this mesh (" + std::to_string(nx) + " x " +
-                                        std::to_string(ny) + " nodes)",
+    throw InputError("model.block",
+                     "an analysis of this mesh (" + std::to_string(nx) + " x " + std::to_string(ny) + " nodes)",
                      "an analysis of another model");
   const Eigen::MatrixXd& phi = a.modes.modes;
   const int modes = (int)phi.cols();
@@ -218,7 +218,10 @@ ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const io::Str
         loop.push_back(cur);
         int next = -1;
         for (int c : adj[cur])
-          if (!used.count(edge_key(cur, c))) { next = c; break; }
+          if (!used.count(edge_key(cur, c))) {
+            next = c;
+            break;
+          }
         if (next < 0) break;  // open chain (cannot happen on a closed boundary)
         used.insert(edge_key(cur, next));
         cur = next;
@@ -454,8 +457,10 @@ Limits DrawingLimits(const ModeShapeSet& shapes, double amplitude) {
   for (const auto& l : shapes.layers)
     for (size_t k = 0; k < l.x.size(); ++k)
       if (!std::isnan(l.x[k])) {
-        b.x0 = std::min(b.x0, l.x[k]); b.x1 = std::max(b.x1, l.x[k]);
-        b.y0 = std::min(b.y0, l.y[k]); b.y1 = std::max(b.y1, l.y[k]);
+        b.x0 = std::min(b.x0, l.x[k]);
+        b.x1 = std::max(b.x1, l.x[k]);
+        b.y0 = std::min(b.y0, l.y[k]);
+        b.y1 = std::max(b.y1, l.y[k]);
       }
   if (b.x0 > b.x1) b = {0, 1, 0, 1};
   const double margin = 1.1 * std::fabs(amplitude * shapes.reference_length) + 0.02 * shapes.reference_length;
@@ -474,7 +479,7 @@ int ModeShapeColumns(const ModeShapeSet& shapes, int panels, double amplitude, d
     const int rows = (panels + c - 1) / c;
     const double pw = width / c - 75.0, ph = height / rows - 70.0;
     if (pw <= 0 || ph <= 0) continue;
-    const double scale = std::min(pw / dw, ph / dh);  // pixels per unit length
+    const double scale = std::min(pw / dw, ph / dh);              // pixels per unit length
     if (scale > best_scale * 1.02) best = c, best_scale = scale;  // fewer columns on a near tie
   }
   return best;
@@ -541,11 +546,24 @@ Figure ModeShapesFigure(const ModeShapeSet& shapes, const std::string& title, co
       d.color = 0;
       d.width = l.role == ShapeLayer::Role::kMesh || l.role == ShapeLayer::Role::kSprings ? 1.0f : 2.0f;
       switch (l.role) {
-        case ShapeLayer::Role::kOutline: d.label = "deformed"; break;
-        case ShapeLayer::Role::kSprings: d.label = "deformed"; break;
-        case ShapeLayer::Role::kActuator: d.label = "actuator"; d.color = 1; d.marker = MarkerShape::kDiamond; break;
-        case ShapeLayer::Role::kSensor: d.label = "sensor"; d.color = 2; d.marker = MarkerShape::kDiamond; break;
-        default: d.label = "";
+        case ShapeLayer::Role::kOutline:
+          d.label = "deformed";
+          break;
+        case ShapeLayer::Role::kSprings:
+          d.label = "deformed";
+          break;
+        case ShapeLayer::Role::kActuator:
+          d.label = "actuator";
+          d.color = 1;
+          d.marker = MarkerShape::kDiamond;
+          break;
+        case ShapeLayer::Role::kSensor:
+          d.label = "sensor";
+          d.color = 2;
+          d.marker = MarkerShape::kDiamond;
+          break;
+        default:
+          d.label = "";
       }
       d.label += "##d_" + l.name;
       p.series.push_back(std::move(d));

@@ -27,18 +27,18 @@ struct ShapeLayer {
   };
   Role role = Role::kMesh;
   std::string name;
-  bool points = false;       // markers, not polylines
-  bool undeformed = false;   // drawn also in the undeformed reference shape
-  std::vector<double> x, y;                  // undeformed, in the model's length unit
+  bool points = false;                      // markers, not polylines
+  bool undeformed = false;                  // drawn also in the undeformed reference shape
+  std::vector<double> x, y;                 // undeformed, in the model's length unit
   std::vector<std::vector<double>> dx, dy;  // [mode][point]
 };
 
 /// The modes of one structure as drawings. Displacements are scaled per mode so that the
 /// largest displacement of any node is 1 (the sign rule of thesis A §3-2 is kept).
 struct ModeShapeSet {
-  std::string model_type;      // "lumped", "beam", "block_with_hole"
+  std::string model_type;  // "lumped", "beam", "block_with_hole"
   std::vector<ShapeLayer> layers;
-  std::vector<double> omega;   // rad/s per mode, ascending
+  std::vector<double> omega;  // rad/s per mode, ascending
   int rigid_body_modes = 0;
   /// Length the deformation amplitude is measured in: the larger side of the block, the beam's
   /// length, the mean spacing of the masses.
@@ -63,8 +63,7 @@ struct ModeShapeOptions {
 
 /// The drawing of `model` and its modes from `analysis` (which must hold solved modes). Throws
 /// ew::InputError if the analysis does not belong to the model (sizes differ).
-ModeShapeSet ComputeModeShapes(const io::StructuralModel& model,
-                               const io::StructuralAnalysis& analysis,
+ModeShapeSet ComputeModeShapes(const io::StructuralModel& model, const io::StructuralAnalysis& analysis,
                                const ModeShapeOptions& options = {});
 
 /// What the figure of a mode-shape set shows.

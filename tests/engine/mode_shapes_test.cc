@@ -1,13 +1,14 @@
 // Mode shapes as drawings (study/mode_shapes.h): every drawn point moves by its node's modal
 // displacement, scaled so the largest is 1; the Hermite interpolation of beams; the boundary
 // loops of the block with a hole; the figure of the modal study (one panel per mode).
+#include "study/mode_shapes.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "io/project.h"
 #include "structure/block_with_hole.h"
-#include "study/mode_shapes.h"
 #include "study/study.h"
 
 namespace ew {
@@ -168,7 +169,8 @@ TEST(ModeShapes, BlockOutlineIsTheOuterAndTheHoleBoundaryMovingWithTheNodes) {
         EXPECT_EQ(fv, -1);
         EXPECT_EQ(out->dy[r][k], 0.0);
       }
-      if (scale == 0 && std::fabs(phi(fu, r)) > 1e-3 * phi.col(r).cwiseAbs().maxCoeff()) scale = out->dx[r][k] / phi(fu, r);
+      if (scale == 0 && std::fabs(phi(fu, r)) > 1e-3 * phi.col(r).cwiseAbs().maxCoeff())
+        scale = out->dx[r][k] / phi(fu, r);
       if (scale != 0) {
         EXPECT_NEAR(out->dx[r][k], scale * phi(fu, r), 1e-9);
         if (fv >= 0) EXPECT_NEAR(out->dy[r][k], scale * phi(fv, r), 1e-9);

@@ -1,10 +1,11 @@
 // Edits of a structural model's JSON (io/model_edits.h, what the structure editors do) keep the
 // document consistent, and what cannot be valid is reported by the project parser with the path
 // of the field; the block's actuator and sensor picked at nodes (block.actuator_at, sensor_at).
+#include "io/model_edits.h"
+
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
-#include "io/model_edits.h"
 #include "io/project.h"
 #include "structure/block_with_hole.h"
 #include "study/study.h"
@@ -36,7 +37,8 @@ TEST(ModelEdits, RemovingAMassRenumbersLinksAndChannels) {
   // Springs 1-2 and 2-3 went with m3; 3-4 became 2-3; ground springs 5 -> 4, renumbered.
   std::vector<std::pair<Json, Json>> links;
   for (const auto& l : net["springs"]) links.emplace_back(l["i"], l["j"]);
-  std::vector<std::pair<Json, Json>> want = {{0, 1}, {2, 3}, {0, "ground"}, {1, "ground"}, {2, "ground"}, {3, "ground"}};
+  std::vector<std::pair<Json, Json>> want = {{0, 1},        {2, 3},        {0, "ground"},
+                                             {1, "ground"}, {2, "ground"}, {3, "ground"}};
   EXPECT_EQ(links, want);
   EXPECT_EQ(model["modal"]["actuators"], Json::array({0, 1}));
   model["modal"]["solver"]["num_modes"] = 4;
@@ -131,7 +133,7 @@ Json CoarseBlock() {
 TEST(ModelEdits, BlockActuatorAndSensorPickedAtNodes) {
   Json doc = CoarseBlock();
   SetBlockActuatorAt(doc["model"], 0.05 * 3, 0.03 * 3);  // bottom-left corner of the hole
-  SetBlockSensorAt(doc["model"], 0.6, 0.03 * 5);          // right edge, mid height
+  SetBlockSensorAt(doc["model"], 0.6, 0.03 * 5);         // right edge, mid height
   EXPECT_EQ(doc["model"]["block"]["actuator_at"], Json::array({0.15, 0.09}));
   ASSERT_EQ(ErrorOf(doc), "");
   Project p = ParseProject(doc.dump(), "picked");
@@ -158,7 +160,8 @@ TEST(ModelEdits, BlockPicksOffTheGridOrInTheHoleAreRejectedByName) {
   SetBlockSensorAt(doc["model"], 0.3, 0.15);  // the centre of the hole
   EXPECT_EQ(ErrorOf(doc), "model.block.sensor_at: expected a node of the solid, not inside the hole, got [0.3, 0.15]");
   doc["model"]["block"]["sensor"] = "top_right";
-  EXPECT_EQ(ErrorOf(doc).rfind("model.block.sensor_at: a sensor position is only used with \"sensor\": \"node\"", 0), 0u)
+  EXPECT_EQ(ErrorOf(doc).rfind("model.block.sensor_at: a sensor position is only used with \"sensor\": \"node\"", 0),
+            0u)
       << ErrorOf(doc);
   // A finer mesh keeps a pick on the grid when the position is a node of both.
   doc = CoarseBlock();
@@ -174,10 +177,10 @@ TEST(ModelEdits, NearestSolidNodeOfAPointInTheHoleIsOnItsBoundary) {
   spec.ny = 11;
   spec.Hy_percent = 20;  // hole: elements i 3..8, j 4..5 -> x 0.15..0.45, y 0.12..0.18
   const structure::BlockGrid g = structure::BlockWithHoleGrid(spec);
-  EXPECT_EQ(g.NearestSolidNode(0.3, 0.125), 4 * 13 + 6);  // bottom edge of the hole
-  EXPECT_EQ(g.NearestSolidNode(0.44, 0.15), 5 * 13 + 9);  // right edge
+  EXPECT_EQ(g.NearestSolidNode(0.3, 0.125), 4 * 13 + 6);   // bottom edge of the hole
+  EXPECT_EQ(g.NearestSolidNode(0.44, 0.15), 5 * 13 + 9);   // right edge
   EXPECT_EQ(g.NearestSolidNode(0.02, 0.29), 10 * 13 + 0);  // top-left corner of the block
-  EXPECT_EQ(g.NearestSolidNode(-1.0, -1.0), 0);           // outside: clamped to the block
+  EXPECT_EQ(g.NearestSolidNode(-1.0, -1.0), 0);            // outside: clamped to the block
 }
 
 }  // namespace

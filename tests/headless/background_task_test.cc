@@ -1,12 +1,12 @@
 // BackgroundTask (ui/background_task.h), what the mode-shape viewer computes on: the value or the
 // error of the work arrives when it is done, and dropping a running task does not block the frame.
+#include "background_task.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <stdexcept>
 #include <thread>
-
-#include "background_task.h"
 
 namespace ew::ui {
 namespace {

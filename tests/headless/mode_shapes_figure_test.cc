@@ -5,13 +5,13 @@
 // CLI's PNG.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
-#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "io/project.h"
 #include "plot/plot.h"
@@ -23,7 +23,9 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-struct Rgb { int r, g, b; };
+struct Rgb {
+  int r, g, b;
+};
 Rgb PixelAt(const headless::Image& img, int x, int y) {
   const unsigned char* p = &img.rgba[((size_t)y * img.width + x) * 4];
   return {p[0], p[1], p[2]};
@@ -79,8 +81,10 @@ TEST(HeadlessModeShapes, BlockFigureHasEightEqualAspectPanelsAndTheRigidBodyShif
   for (int k = 0; k < 8; ++k) {
     const plot::PlotInfo& q = img.plots[k];
     EXPECT_NEAR(q.area_min.y, img.plots[k - k % cols].area_min.y, 0.5f) << k;
-    if (k % cols) EXPECT_GT(q.area_min.x, img.plots[k - 1].area_max.x) << k;
-    else if (k > 0) EXPECT_GT(q.area_min.y, img.plots[k - cols].area_max.y) << k;
+    if (k % cols)
+      EXPECT_GT(q.area_min.x, img.plots[k - 1].area_max.x) << k;
+    else if (k > 0)
+      EXPECT_GT(q.area_min.y, img.plots[k - cols].area_max.y) << k;
     // Equal scales: metres per pixel alike on both axes.
     const double ux = (q.x_max - q.x_min) / (q.area_max.x - q.area_min.x);
     const double uy = (q.y_max - q.y_min) / (q.area_max.y - q.area_min.y);
@@ -139,7 +143,8 @@ TEST(HeadlessModeShapes, BlockFigureHasEightEqualAspectPanelsAndTheRigidBodyShif
   const plot::PlotInfo& q5 = img.plots[5];
   int blue = 0;
   for (int y = (int)q5.area_min.y + 2; y < (int)q5.area_max.y - 2; ++y)
-    for (int x = (int)q5.area_min.x + 2; x < (int)q5.area_max.x - 2; ++x) blue += NearColor(PixelAt(img, x, y), kBlue, 60);
+    for (int x = (int)q5.area_min.x + 2; x < (int)q5.area_max.x - 2; ++x)
+      blue += NearColor(PixelAt(img, x, y), kBlue, 60);
   EXPECT_GT(blue, 800);
 }
 
@@ -159,17 +164,18 @@ TEST(HeadlessModeShapes, InteractiveViewerComputesOffTheFrameAndAnimates) {
   // Not the screenshot layout: the modes are computed on a thread while frames go on.
   int first_frame_with_shapes = -1;
   std::vector<double> tip;  // mode 1's deformed free-end deflection, frame by frame
-  headless::DriveWorkbench(kAssets + "/examples/cantilever_3el.json", 1400, 800, kAssets,
-                           {{"Mode shapes", true}, {"Bode plot", false}}, 40,
-                           [&](int f, ui::App& app, ImGuiIO& io) {
-    io.DeltaTime = 0.1f;  // 0.5 Hz viewing rate: a 20-frame period
-    if (app.mode_shape_view().shapes() && first_frame_with_shapes < 0) first_frame_with_shapes = f;
-    if (first_frame_with_shapes < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const Figure& fig = app.mode_shape_view().last_figure();
-    if (!fig.panels.empty())
-      for (const Series& s : fig.panels[0].series)
-        if (s.label == "deformed##d_beam") tip.push_back(s.y.front());
-  }, /*fixed_layout=*/false);
+  headless::DriveWorkbench(
+      kAssets + "/examples/cantilever_3el.json", 1400, 800, kAssets, {{"Mode shapes", true}, {"Bode plot", false}}, 40,
+      [&](int f, ui::App& app, ImGuiIO& io) {
+        io.DeltaTime = 0.1f;  // 0.5 Hz viewing rate: a 20-frame period
+        if (app.mode_shape_view().shapes() && first_frame_with_shapes < 0) first_frame_with_shapes = f;
+        if (first_frame_with_shapes < 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        const Figure& fig = app.mode_shape_view().last_figure();
+        if (!fig.panels.empty())
+          for (const Series& s : fig.panels[0].series)
+            if (s.label == "deformed##d_beam") tip.push_back(s.y.front());
+      },
+      /*fixed_layout=*/false);
   EXPECT_GT(first_frame_with_shapes, 0);  // frame 0 shows "computing modes..."
   EXPECT_LT(first_frame_with_shapes, 30);
   // The free end swings as 0.15 x 9 m x sin(2 pi 0.5 Hz t): both signs, never beyond 1.35 m.

@@ -4,6 +4,7 @@
 // a dragged lumped mass keeps its new drawing position in the project.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "io/project.h"
@@ -42,39 +43,65 @@ TEST(StructureEditorUi, BlockFieldsAreValidatedAsTypedAndTheSensorIsPickedOnTheP
   bool picked_checked = false;
   headless::DriveWorkbench(file, 1400, 900, kAssets, {{"Structure editor", true}, {"Bode plot", false}}, 22,
                            [&](int f, ui::App& app, ImGuiIO& io) {
-    io.KeyMap[ImGuiKey_Enter] = kEnter;
-    io.KeysDown[kEnter] = false;
-    io.MouseDown[0] = false;
-    const auto& ed = app.structure_editor();
-    switch (f) {
-      case 3: io.MousePos = InsideField(app, "model.block.Hy_percent"); break;
-      case 4: io.MouseDown[0] = true; break;  // click: the field selects its text
-      case 6: io.AddInputCharacter('7'); break;
-      case 7:  // 7 % is not a multiple of 20 % on 10 elements: said at once, nothing applied
-        error_at_7 = ed.error();
-        error_path_at_7 = ed.error_path();
-        break;
-      case 8: io.KeysDown[kEnter] = true; break;
-      case 10:
-        hy_kept = Block(app)["Hy_percent"].get<double>();
-        io.MousePos = InsideField(app, "model.block.Hy_percent");
-        break;
-      case 11: io.MouseDown[0] = true; break;
-      case 13: io.AddInputCharacter('4'), io.AddInputCharacter('0'); break;
-      case 14: io.KeysDown[kEnter] = true; break;
-      case 16:
-        hy_applied = Block(app)["Hy_percent"].get<double>();
-        EXPECT_EQ(ed.error(), "");
-        io.MousePos = ed.drawing().ToScreen(0.6, 0.15);  // right edge, mid height
-        break;
-      case 17: io.MouseDown[0] = true; break;
-      case 20:
-        EXPECT_EQ(Block(app)["sensor"], "node");
-        EXPECT_EQ(Block(app)["sensor_at"], io::Json::array({0.6, 0.15}));
-        picked_checked = true;
-        break;
-    }
-  });
+                             io.KeyMap[ImGuiKey_Enter] = kEnter;
+                             io.KeysDown[kEnter] = false;
+                             io.MouseDown[0] = false;
+                             const auto& ed = app.structure_editor();
+                             switch (f) {
+                               case 3:
+                                 io.MousePos = InsideField(app, "model.block.Hy_percent");
+                                 break;
+                               case 4:
+                                 io.MouseDown[0] = true;
+                                 break;  // click: the field selects its text
+                               case 6:
+                                 io.AddInputCharacter('7');
+                                 break;
+                               case 7:  // 7 % is not a multiple of 20 % on 10 elements: said at once, nothing applied
+                                 error_at_7 = ed.error();
+                                 error_path_at_7 = ed.error_path();
+                                 break;
+                               case 8:
+                                 io.KeysDown[kEnter] = true;
+                                 break;
+                               case 10:
+                                 hy_kept = Block(app)["Hy_percent"].get<double>();
+                                 io.MousePos = InsideField(app, "model.block.Hy_percent");
+                                 break;
+                               case 11:
+                                 io.MouseDown[0] = true;
+                                 break;
+                               case 13:
+                                 io.AddInputCharacter('4'), io.AddInputCharacter('0');
+                                 break;
+                               case 14:
+                                 io.KeysDown[kEnter] = true;
+                                 break;
+                               case 16:
+                                 hy_applied = Block(app)["Hy_percent"].get<double>();
+                                 EXPECT_EQ(ed.error(), "");
+                                 io.MousePos = ed.drawing().ToScreen(0.6, 0.15);  // right edge, mid height
+                                 break;
+                               case 17:
+                                 io.MouseDown[0] = true;
+                                 break;
+                               case 20:
+                                 EXPECT_EQ(Block(app)["sensor"], "node");
+                                 EXPECT_EQ(Block(app)["sensor_at"], io::Json::array({0.6, 0.15}));
+                                 picked_checked = true;
+                                 break;
+                             }
+                           });
+  if (const char* dump = std::getenv("EW_DUMP_EDITOR")) {  // the form with the error, for a look
+    headless::Image img = headless::DriveWorkbench(
+        file, 1400, 900, kAssets, {{"Structure editor", true}, {"Mode shapes", true}, {"Bode plot", false}}, 9,
+        [&](int f, ui::App& app, ImGuiIO& io) {
+          io.MouseDown[0] = f == 4;
+          if (f == 3) io.MousePos = InsideField(app, "model.block.Hy_percent");
+          if (f == 6) io.AddInputCharacter('7');
+        });
+    headless::WritePng(img, dump);
+  }
   EXPECT_EQ(error_path_at_7, "model.block.Hy_percent");
   EXPECT_NE(error_at_7.find("a centred hole must be a multiple of 20 %"), std::string::npos) << error_at_7;
   EXPECT_NE(error_at_7.find("got 7 %"), std::string::npos) << error_at_7;
@@ -86,20 +113,20 @@ TEST(StructureEditorUi, BlockFieldsAreValidatedAsTypedAndTheSensorIsPickedOnTheP
 TEST(StructureEditorUi, DraggedMassKeepsItsDrawingPosition) {
   io::Json position;
   ImVec2 from, to;
-  headless::DriveWorkbench(kAssets + "/examples/five_dof.json", 1400, 900, kAssets,
-                           {{"Structure editor", true}, {"Bode plot", false}}, 12,
-                           [&](int f, ui::App& app, ImGuiIO& io) {
-    const auto& ed = app.structure_editor();
-    io.MouseDown[0] = f >= 4 && f <= 7;
-    if (f == 3) {
-      from = ed.drawing().ToScreen(2.0, 0.0);  // m3 on the default line
-      to = ed.drawing().ToScreen(2.0, 0.5);
-      io.MousePos = from;
-    }
-    if (f == 5) io.MousePos = ImVec2(from.x, 0.5f * (from.y + to.y));
-    if (f == 6) io.MousePos = to;
-    if (f == 10) position = app.project()->document["model"]["network"]["masses"][2].value("position", io::Json());
-  });
+  headless::DriveWorkbench(
+      kAssets + "/examples/five_dof.json", 1400, 900, kAssets, {{"Structure editor", true}, {"Bode plot", false}}, 12,
+      [&](int f, ui::App& app, ImGuiIO& io) {
+        const auto& ed = app.structure_editor();
+        io.MouseDown[0] = f >= 4 && f <= 7;
+        if (f == 3) {
+          from = ed.drawing().ToScreen(2.0, 0.0);  // m3 on the default line
+          to = ed.drawing().ToScreen(2.0, 0.5);
+          io.MousePos = from;
+        }
+        if (f == 5) io.MousePos = ImVec2(from.x, 0.5f * (from.y + to.y));
+        if (f == 6) io.MousePos = to;
+        if (f == 10) position = app.project()->document["model"]["network"]["masses"][2].value("position", io::Json());
+      });
   EXPECT_EQ(position, io::Json::array({2.0, 0.5}));
 }
 

@@ -14,7 +14,9 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-struct Rgb { int r, g, b; };
+struct Rgb {
+  int r, g, b;
+};
 Rgb PixelAt(const headless::Image& img, int x, int y) {
   const unsigned char* p = &img.rgba[((size_t)y * img.width + x) * 4];
   return {p[0], p[1], p[2]};
