@@ -34,26 +34,37 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# Source packages for the WASM build (ImGui core + NLopt), derived from the machine's own apt list.
-need_src() { ls "$CACHE/src/$1"_* >/dev/null 2>&1 || return 0; return 1; }
-if need_src imgui || need_src nlopt; then
+# Source packages for the WASM build, derived from the machine's own apt list: ImGui core, NLopt,
+# CSDP (coinor-csdp) and Eigen's BLAS/LAPACK (eigen3; its headers come from libeigen3-dev).
+# Only the orig tarball is needed: coinor-csdp's Debian diff has answered 404, which makes
+# apt-get source fail after the orig tarball arrived, so each fetch is checked by the tarball.
+SRC_PKGS=(imgui nlopt coinor-csdp eigen3)
+have_orig() { ls "$CACHE/src/$1"_*.orig.tar.* >/dev/null 2>&1; }
+missing_src=()
+for p in "${SRC_PKGS[@]}"; do have_orig "$p" || missing_src+=("$p"); done
+if [ ${#missing_src[@]} -gt 0 ]; then
   if [ ! -f /etc/apt/sources.list.d/debian-src.sources ] && [ -f /etc/apt/sources.list.d/debian.sources ]; then
     sed 's/^Types: deb$/Types: deb-src/' /etc/apt/sources.list.d/debian.sources \
       | $SUDO tee /etc/apt/sources.list.d/debian-src.sources >/dev/null
     apt_updated=0
   fi
   apt_update
-  (cd "$CACHE/src" && need_src imgui && apt-get source --download-only imgui || true)
-  (cd "$CACHE/src" && need_src nlopt && apt-get source --download-only nlopt || true)
+  for p in "${missing_src[@]}"; do
+    log=$(cd "$CACHE/src" && apt-get source --download-only "$p" 2>&1) || true
+    have_orig "$p" || { echo "$log" >&2; echo "install-deps: could not fetch the source package $p" >&2; exit 1; }
+  done
 fi
-if [ ! -d "$CACHE/src/imgui" ]; then
-  mkdir -p "$CACHE/src/imgui"
-  tar -xf "$CACHE"/src/imgui_*.orig.tar.* -C "$CACHE/src/imgui" --strip-components=1
-fi
-if [ ! -d "$CACHE/src/nlopt" ]; then
-  mkdir -p "$CACHE/src/nlopt"
-  tar -xf "$CACHE"/src/nlopt_*.orig.tar.* -C "$CACHE/src/nlopt" --strip-components=1
-fi
+# unpack PACKAGE FOLDER: the orig tarball of PACKAGE into .cache/src/FOLDER (once).
+unpack() {
+  [ -d "$CACHE/src/$2" ] && return 0
+  rm -rf "$CACHE/src/$2.tmp"; mkdir -p "$CACHE/src/$2.tmp"
+  tar -xf "$(ls "$CACHE"/src/"$1"_*.orig.tar.* | head -n1)" -C "$CACHE/src/$2.tmp" --strip-components=1
+  mv "$CACHE/src/$2.tmp" "$CACHE/src/$2"
+}
+unpack imgui imgui
+unpack nlopt nlopt
+unpack coinor-csdp csdp
+unpack eigen3 eigen3
 
 # Browser-test driver: playwright-core pinned by package-lock.json; Debian's chromium is the browser.
 if [ -f tests/e2e/package.json ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
