@@ -10,10 +10,13 @@
 
 #include "optim/backend_common.h"
 
-#if defined(EIGENWORK_HAVE_CSDP) && !defined(__EMSCRIPTEN__)
+#if defined(EIGENWORK_HAVE_CSDP)
 #define EW_CSDP_ENABLED 1
 #include <fcntl.h>
 #include <unistd.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/emscripten.h>
+#endif
 extern "C" {
 #include <csdp/declarations.h>
 }
@@ -31,9 +34,10 @@ struct CsdpMonitor {
 thread_local CsdpMonitor* csdp_monitor = nullptr;
 }  // namespace ew::optim::detail
 
-// CSDP calls user_exit once per iteration through the dynamic symbol table (libsdp's own
-// definition returns 0); a definition in the program takes precedence, which is CSDP's documented
-// way to watch and stop a solve. Returning 1 stops the iteration.
+// CSDP calls user_exit once per iteration (libsdp's own definition returns 0); a definition in the
+// program takes precedence, which is CSDP's documented way to watch and stop a solve: natively
+// through the dynamic symbol table (libsdp.so), in WASM because this object is linked before
+// libsdp.a, whose user_exit member is then never pulled in. Returning 1 stops the iteration.
 extern "C" int user_exit(int, int k, struct blockmatrix, double*, double dobj, double,
                          double, struct constraintmatrix*, struct blockmatrix, double* y,
                          struct blockmatrix, struct paramstruc) {
@@ -56,7 +60,7 @@ namespace ew::optim {
 
 bool CsdpSolver::available() const { return false; }
 Support CsdpSolver::Supports(const Problem&) const {
-  return {false, "CSDP is not compiled into this build (the WASM build has no BLAS/LAPACK for it yet)"};
+  return {false, "CSDP is not compiled into this build (configured without EIGENWORK_HAVE_CSDP)"};
 }
 void CsdpSolver::DoSolve(const Problem&, const Vec&, const SolveOptions&, Result& result) const {
   result.status = SolveStatus::kSolverError;
@@ -68,19 +72,19 @@ void CsdpSolver::DoSolve(const Problem&, const Vec&, const SolveOptions&, Result
 namespace {
 
 // easy_sdp prints its iteration log to stdout (print level comes from an optional param.csdp in
-// the working directory). Redirecting file descriptor 1 is process-wide: do not solve with CSDP
+// the working directory). Redirecting standard output is process-wide: do not solve with CSDP
 // from two threads at once while not verbose.
+#ifndef __EMSCRIPTEN__
 class StdoutSilencer {
  public:
   explicit StdoutSilencer(bool active) {
     if (!active) return;
     std::fflush(stdout);
-    saved_ = dup(1);
     const int null = open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) {
-      dup2(null, 1);
-      close(null);
-    }
+    if (null < 0) return;
+    saved_ = dup(1);
+    if (saved_ >= 0) dup2(null, 1);
+    close(null);
   }
   ~StdoutSilencer() {
     if (saved_ < 0) return;
@@ -92,6 +96,44 @@ class StdoutSilencer {
  private:
   int saved_ = -1;
 };
+#else
+// In emscripten, dup() reopens a stream by its path, and node's raw file system (-sNODERAWFS, the
+// WASM tests and benchmarks) gives the standard streams no path; dup2() onto fd 1 would even close
+// node's own stdout. So the file-system stream behind fd 1 is swapped for one on /dev/null (node's
+// or MEMFS's) and put back afterwards. On the main thread: emscripten runs the file system calls
+// of every thread there.
+class StdoutSilencer {
+ public:
+  explicit StdoutSilencer(bool active) {
+    if (!active) return;
+    std::fflush(stdout);
+    active_ = MAIN_THREAD_EM_ASM_INT({
+      try {
+        var quiet = FS.open('/dev/null', 'w');
+        FS.streams[quiet.fd] = null;
+        quiet.fd = 1;
+        Module['ewSavedStdout'] = FS.streams[1];
+        FS.streams[1] = quiet;
+        return 1;
+      } catch (e) {
+        return 0;
+      }
+    }) != 0;
+  }
+  ~StdoutSilencer() {
+    if (!active_) return;
+    std::fflush(stdout);
+    MAIN_THREAD_EM_ASM({
+      FS.close(FS.streams[1]);  // closes /dev/null and empties slot 1
+      FS.streams[1] = Module['ewSavedStdout'];
+      delete Module['ewSavedStdout'];
+    });
+  }
+
+ private:
+  bool active_ = false;
+};
+#endif
 
 template <class T>
 T* Alloc(size_t count) {  // CSDP frees everything with free(): allocate with calloc

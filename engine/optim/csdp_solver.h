@@ -1,5 +1,6 @@
-// CSDP backend (primal-dual interior point for semidefinite programs; native only for now, the
-// WASM build compiles the stub). The problem must be a linear SDP:
+// CSDP backend (primal-dual interior point for semidefinite programs; natively on Debian's libsdp,
+// in WASM on CSDP built with Eigen's BLAS/LAPACK by scripts/build-wasm-deps.sh; a build configured
+// without EIGENWORK_HAVE_CSDP compiles the stub). The problem must be a linear SDP:
 //   minimize cᵀx  subject to  F0 + Σ x_i F_i ⪰ 0,  b_lo ≤ A x ≤ b_hi,  lower ≤ x ≤ upper,
 // which is CSDP's dual form with y = x, a = c, and one block per LMI plus one diagonal block for
 // the scalar inequalities (CSDP's user guide, "the SDP problem").

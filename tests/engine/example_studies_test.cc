@@ -18,7 +18,7 @@ void ExpectAllReferencesReproduced(const std::string& file) {
   io::Project p = io::LoadProjectFile(kExamples + file);
   for (const auto& s : p.studies) {
     StudyResult r = RunStudy(p, s, {});
-    // A backend compiled out of this build (Ipopt, CSDP in WASM) is an honest error, not a pass.
+    // A backend compiled out of this build (Ipopt in WASM) is an honest error, not a pass.
     if (r.status == StudyStatus::kError && r.message.find("not available in this build") != std::string::npos) continue;
     ASSERT_EQ(r.status, StudyStatus::kOk) << file << " / " << s.name << ": " << r.message;
     ASSERT_EQ(r.checks.size(), s.references.size());

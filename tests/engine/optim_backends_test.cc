@@ -110,7 +110,7 @@ TEST(Csdp, ExplainsSmoothCosts) {
             CsdpSolver().available()
                 ? "CSDP needs a linear cost; costs[0] \"x1 x4 (x1+x2+x3) + x3\" is a general smooth "
                   "cost (use Ipopt or NLopt)"
-                : "CSDP is not compiled into this build (the WASM build has no BLAS/LAPACK for it yet)");
+                : "CSDP is not compiled into this build (configured without EIGENWORK_HAVE_CSDP)");
 }
 
 TEST(Csdp, InfeasibleLmiIsReportedInfeasible) {
