@@ -180,11 +180,12 @@ inline const Mat& StableA() {
   return A;
 }
 
-inline Reference LyapunovLmi() {
+// The same LMI for any stable A (n × n: n (n + 1) / 2 variables, one n × n block); the fixture is
+// the 3 × 3 StableA(). Larger instances time the SDP backend where BLAS work dominates.
+inline Reference LyapunovLmi(const Mat& A, const std::string& name) {
   Reference r;
-  r.name = "Lyapunov LMI";
+  r.name = name;
   r.source = "closed form: the optimum is the Lyapunov solution of A'P + PA + I = 0";
-  const Mat& A = StableA();
   const int n = static_cast<int>(A.rows());
   const std::vector<Mat> E = SymmetricBasis(n);
   Problem& p = r.problem;
@@ -208,6 +209,7 @@ inline Reference LyapunovLmi() {
   r.x0 = Vec::Zero(E.size());
   return r;
 }
+inline Reference LyapunovLmi() { return LyapunovLmi(StableA(), "Lyapunov LMI"); }
 
 // Small bilinear least squares: z = (x, y) ∈ [−3, 3]², one product w = x·y, residuals
 // (w − 2, √ε (x − 2), √ε (y − 1)) with ε = 0.1. Global minimum f = 0 at (2, 1). The hyperbola
