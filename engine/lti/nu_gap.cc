@@ -152,7 +152,23 @@ NuGapResult NuGap(const StateSpace& p1, const StateSpace& p2) {
   if (const double k0 = kappa(0.0); k0 > res.gap) { res.gap = k0; res.peak_frequency = 0.0; }
   auto [lo1, hi1] = DefaultFrequencyRange(p1);
   auto [lo2, hi2] = DefaultFrequencyRange(p2);
-  const double lo = std::min(lo1, lo2) * 1e-2, hi = std::max(hi1, hi2) * 1e2;
+  double lo = std::min(lo1, lo2) * 1e-2;
+  const double hi = std::max(hi1, hi2) * 1e2;
+  // Poles at the origin (rigid-body modes) make |P| grow without bound as ω → 0, and κ peaks
+  // where |P| ≈ 1, which can lie decades below every other pole (block with a hole: |G| =
+  // 1/(m ω²) = 1 near 0.04 rad/s, flexible modes from 1.5e4 rad/s). Extend the grid down until
+  // both responses exceed 1e3 (κ has fallen to 1e-3 of its peak there, as ω²), both are below
+  // 1e-3, or they stop changing (a finite DC gain, whose limit κ(0) is taken above).
+  for (int decade = 0; decade < 24; ++decade) {
+    const double a1 = e1.Evaluate(lo).norm(), a2 = e2.Evaluate(lo).norm();
+    const double b1 = e1.Evaluate(lo * 10).norm(), b2 = e2.Evaluate(lo * 10).norm();
+    const bool large = a1 > 1e3 && a2 > 1e3;
+    // Zeros at the origin: both small and still falling towards ω = 0, so κ ≤ |P1| + |P2| → 0.
+    const bool small = a1 < 1e-3 && a2 < 1e-3 && a1 <= b1 && a2 <= b2;
+    const bool flat = std::fabs(a1 - b1) <= 1e-3 * a1 && std::fabs(a2 - b2) <= 1e-3 * a2;
+    if (large || small || flat || !std::isfinite(a1) || !std::isfinite(a2)) break;
+    lo /= 10;
+  }
   std::vector<double> w = AdaptiveFrequencyGrid(p1, lo, hi, 600);
   for (double x : AdaptiveFrequencyGrid(p2, lo, hi, 0)) w.push_back(x);
   std::sort(w.begin(), w.end());
