@@ -1,0 +1,74 @@
+// Independent evaluations (structural samples, validation models) spread over a few threads,
+// with progress and cooperative cancellation. The WASM build has pthreads (shared memory);
+// without them everything runs on the calling thread.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace ew::pdss {
+
+/// Progress and cancel hooks of a long computation (a study adapts its RunControl). Both may be
+/// empty. `progress` is called under a lock, possibly from a worker thread.
+struct Control {
+  std::function<bool()> cancelled;
+  std::function<void(double fraction, const std::string& what)> progress;
+  bool Cancelled() const { return cancelled && cancelled(); }
+};
+
+/// Runs body(i) for i in [0, n) on up to `threads` threads (the calling thread is one of them).
+/// Items are handed out one at a time, so uneven costs balance. Stops handing out items once
+/// control.Cancelled(); returns false then. Reports progress as `what` with the fraction done,
+/// mapped into [from, to]. An exception thrown by body stops the loop and is rethrown here.
+inline bool ParallelFor(size_t n, int threads, const std::function<void(size_t)>& body,
+                        const Control& control = {}, const std::string& what = "",
+                        double from = 0.0, double to = 1.0) {
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  threads = 1;
+#endif
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  std::mutex mu;
+  auto work = [&] {
+    for (;;) {
+      if (stop.load() || control.Cancelled()) {
+        stop.store(true);
+        return;
+      }
+      const size_t i = next.fetch_add(1);
+      if (i >= n) return;
+      try {
+        body(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        stop.store(true);
+        return;
+      }
+      const size_t d = done.fetch_add(1) + 1;
+      if (control.progress) {
+        std::lock_guard<std::mutex> lock(mu);
+        control.progress(from + (to - from) * double(d) / double(n),
+                         what + " " + std::to_string(d) + "/" + std::to_string(n));
+      }
+    }
+  };
+  const size_t t =
+      std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), n));
+  std::vector<std::thread> pool;
+  for (size_t k = 1; k < t; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return done.load() == n;
+}
+
+}  // namespace ew::pdss
