@@ -104,6 +104,7 @@ const std::vector<StudyType>& StudyTypes() {
     t.push_back(ModalSweepStudyType());
     t.push_back(OptimizationStudyType());
     t.push_back(LoopAnalysisStudyType());
+    t.push_back(PdssStudyType());
     return t;
   }();
   return types;
