@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libraries the WASM build needs from Debian source tarballs (fetched by
 # install-deps.sh) into .cache/wasm/. Idempotent: a library is rebuilt only when its stamp (which
-# records the flags it was built with) is missing or differs.
+# records the flags it was built with, and checksums of our own sources it includes) is missing
+# or differs.
 #
 # Everything is compiled with -pthread: the browser workbench runs studies on worker threads
 # (shared memory), and wasm-ld refuses to link objects without the atomics feature into it.
@@ -36,10 +37,11 @@ fi
 #  * A BLAS/LAPACK: no Fortran compiler targets WASM, so Debian's reference BLAS/LAPACK are out.
 #    Eigen's C++ implementations (eigen3 source package: blas/double.cpp, blas/xerbla.cpp,
 #    lapack/double.cpp) compile with em++ unchanged (lapack/ needs -I on the Eigen tree for
-#    <Eigen/Cholesky> and on blas/ for its common.h). CSDP calls (nm -D --undefined-only libsdp.so, grep lib/*.c): BLAS dasum,
-#    ddot, dnrm2, idamax, dgemv, dgemm; LAPACK dpotrf, dpotrs, dtrtri. Eigen has all but DTRTRI,
-#    which is scripts/wasm-deps/lapack_dtrtri.cc (on Eigen's triangular solve). Eigen's
-#    blas/f2c/*.c and lapack/*.f hold nothing CSDP calls and are not built.
+#    <Eigen/Cholesky> and on blas/ for its common.h). CSDP calls (nm -D --undefined-only on
+#    Debian's libsdp.so, and grep of lib/*.c): BLAS dasum, ddot, dnrm2, idamax, dgemv, dgemm;
+#    LAPACK dpotrf, dpotrs, dtrtri. Eigen has all but DTRTRI, which is
+#    scripts/wasm-deps/lapack_dtrtri.cc (on Eigen's triangular solve). Eigen's blas/f2c/*.c and
+#    lapack/*.f hold nothing CSDP calls and are not built.
 #  * Call signatures: CSDP declares dgemm_, dgemv_, dpotrf_, dpotrs_ K&R-style as `void f()`,
 #    Eigen defines them returning int. wasm-ld then warns "function signature mismatch: dgemm_"
 #    and links a trap in place of the call. CSDP is compiled with -Dname=ew_csdp_name for those
@@ -68,8 +70,8 @@ if ! up_to_date eigen-blas-lapack "$EIGEN_KEY" || [ ! -f "$PREFIX/lib/libeigen_b
   rm -rf "$B"; mkdir -p "$B"
   # The two large translation units in parallel (about a minute each on one core).
   em++ $WASM_FLAGS -DNDEBUG -c "$EIGEN_SRC/blas/double.cpp" -o "$B/blas_double.o" & blas=$!
-  em++ $WASM_FLAGS -DNDEBUG -I"$EIGEN_SRC" -I"$EIGEN_SRC/blas" -c "$EIGEN_SRC/lapack/double.cpp" -o "$B/lapack_double.o" &
-  lapack=$!
+  em++ $WASM_FLAGS -DNDEBUG -I"$EIGEN_SRC" -I"$EIGEN_SRC/blas" -c "$EIGEN_SRC/lapack/double.cpp" \
+    -o "$B/lapack_double.o" & lapack=$!
   wait $blas; wait $lapack
   em++ $WASM_FLAGS -DNDEBUG -c "$EIGEN_SRC/blas/xerbla.cpp" -o "$B/xerbla.o"
   em++ $WASM_FLAGS -DNDEBUG -I"$EIGEN_SRC" -c scripts/wasm-deps/lapack_dtrtri.cc -o "$B/dtrtri.o"
