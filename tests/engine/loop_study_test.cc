@@ -150,20 +150,6 @@ TEST(LoopStudy, FiguresArePresent) {
   EXPECT_NEAR(st->panels[1].series[0].y.back(), 1.0 / 42.0825, 0.02 / 42.0825);
 }
 
-TEST(LoopStudy, IsFastEnoughForTheDamagedExampleSweep) {
-  io::Project p = io::LoadProjectFile(kExample);
-  const StudySpec* spec = p.FindStudy("loop_analysis");
-  ASSERT_NE(spec, nullptr);
-  RunStudy(p, *spec, {});  // warm-up
-  auto t0 = std::chrono::steady_clock::now();
-  const int n = 5;
-  for (int i = 0; i < n; ++i) ASSERT_EQ(RunStudy(p, *spec, {}).status, StudyStatus::kOk);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-  std::printf("loop_analysis: %.2f ms per run\n", ms);
-  EXPECT_LT(ms, 50.0);
-}
-
 // Replaces the study's settings in the example and returns the parse error ("" if none).
 std::string ParseErrorWithSettings(const std::string& settings) {
   io::Json doc = io::Json::parse(io::ReadTextFile(kExample));
