@@ -4,29 +4,14 @@
 #include <complex>
 
 #include "lti/frequency_response.h"
+#include "modal_models.h"
 
 namespace {
 
-ew::lti::StateSpace ModalModel(int modes) {
-  ew::lti::StateSpace s;
-  const int n = 2 * modes;
-  s.A = Eigen::MatrixXd::Zero(n, n);
-  s.B = Eigen::MatrixXd::Zero(n, 1);
-  s.C = Eigen::MatrixXd::Zero(1, n);
-  s.D = Eigen::MatrixXd::Zero(1, 1);
-  for (int k = 0; k < modes; ++k) {
-    double w = 10.0 * (k + 1), z = 0.005;
-    s.A(2 * k, 2 * k + 1) = 1;
-    s.A(2 * k + 1, 2 * k) = -w * w;
-    s.A(2 * k + 1, 2 * k + 1) = -2 * z * w;
-    s.B(2 * k + 1, 0) = 1;
-    s.C(0, 2 * k) = (k % 2 ? -1.0 : 1.0);
-  }
-  return s;
-}
+using ew::bench::LightlyDampedModalModel;
 
 void BM_HessenbergResponse(benchmark::State& state) {
-  auto s = ModalModel((int)state.range(0) / 2);
+  auto s = LightlyDampedModalModel((int)state.range(0) / 2);
   for (auto _ : state) {
     ew::lti::FrequencyResponseEvaluator eval(s);
     double acc = 0;
@@ -37,7 +22,7 @@ void BM_HessenbergResponse(benchmark::State& state) {
 BENCHMARK(BM_HessenbergResponse)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
 
 void BM_DenseLuResponse(benchmark::State& state) {
-  auto s = ModalModel((int)state.range(0) / 2);
+  auto s = LightlyDampedModalModel((int)state.range(0) / 2);
   const long n = s.states();
   for (auto _ : state) {
     double acc = 0;

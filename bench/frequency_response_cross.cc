@@ -7,32 +7,11 @@
 
 #include "cross_timing.h"
 #include "lti/frequency_response.h"
-
-namespace {
-
-ew::lti::StateSpace ModalModel(int modes) {
-  ew::lti::StateSpace s;
-  const int n = 2 * modes;
-  s.A = Eigen::MatrixXd::Zero(n, n);
-  s.B = Eigen::MatrixXd::Zero(n, 1);
-  s.C = Eigen::MatrixXd::Zero(1, n);
-  s.D = Eigen::MatrixXd::Zero(1, 1);
-  for (int k = 0; k < modes; ++k) {
-    const double w = 10.0 * (k + 1), z = 0.005;
-    s.A(2 * k, 2 * k + 1) = 1;
-    s.A(2 * k + 1, 2 * k) = -w * w;
-    s.A(2 * k + 1, 2 * k + 1) = -2 * z * w;
-    s.B(2 * k + 1, 0) = 1;
-    s.C(0, 2 * k) = (k % 2 ? -1.0 : 1.0);
-  }
-  return s;
-}
-
-}  // namespace
+#include "modal_models.h"
 
 int main() {
   for (int order : {8, 16, 64}) {
-    const ew::lti::StateSpace s = ModalModel(order / 2);
+    const ew::lti::StateSpace s = ew::bench::LightlyDampedModalModel(order / 2);
     double sink = 0;
     ew::bench::Case("freqresp_modal_order" + std::to_string(order) + "_1000w", [&] {
       ew::lti::FrequencyResponseEvaluator eval(s);

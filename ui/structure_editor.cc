@@ -795,17 +795,23 @@ void StructureEditor::LumpedEditor() {
     params.push_back(io::Json{{"name", "p" + std::to_string(params.size() + 1)}, {"value", 1.0}});
     Edited(true);
   }
+  ModalSection();
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginChild("##lumped_drawing", ImVec2(0, 0), true);
+  LumpedDrawing(ImGui::GetContentRegionAvail());
+  ImGui::EndChild();
+}
+
+// The modal-reduction settings shared by the lumped and beam forms: number of modes and (when
+// the project gives one ratio for every mode) the damping ratio.
+void StructureEditor::ModalSection() {
   Section("Modal model");
   io::Json& solver = model_["modal"]["solver"];
   if (!solver.is_object()) solver = io::Json::object();
   Integer("modes", "model.modal.solver.num_modes", solver, "num_modes", 8, 1);
   if (model_["modal"].contains("damping") && model_["modal"]["damping"].is_number())
     Number("damping ratio", "model.modal.damping", model_["modal"], "damping", 0.0, "%.4g");
-  ImGui::EndChild();
-  ImGui::SameLine();
-  ImGui::BeginChild("##lumped_drawing", ImVec2(0, 0), true);
-  LumpedDrawing(ImGui::GetContentRegionAvail());
-  ImGui::EndChild();
 }
 
 void StructureEditor::LumpedDrawing(ImVec2 size) {
@@ -1082,12 +1088,7 @@ void StructureEditor::BeamEditor() {
   FieldError("model.modal.sensors");
   FieldError("model.input_names");
   FieldError("model.output_names");
-  Section("Modal model");
-  io::Json& solver = model_["modal"]["solver"];
-  if (!solver.is_object()) solver = io::Json::object();
-  Integer("modes", "model.modal.solver.num_modes", solver, "num_modes", 8, 1);
-  if (model_["modal"].contains("damping") && model_["modal"]["damping"].is_number())
-    Number("damping ratio", "model.modal.damping", model_["modal"], "damping", 0.0, "%.4g");
+  ModalSection();
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("##beam_drawing", ImVec2(0, 0), true);

@@ -69,6 +69,7 @@ class StructureEditor {
   void BlockPreview(const structure::BlockWithHoleSpec& spec, ImVec2 size);
   void LumpedEditor();
   void LumpedLinks(const char* kind, const char* value_key, const char* unit);
+  void ModalSection();
   void LumpedDrawing(ImVec2 size);
   void BeamEditor();
   void BeamDrawing(ImVec2 size);

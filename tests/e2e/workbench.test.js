@@ -109,26 +109,32 @@ async function clickItem(page, name, { hoverOnly = false } = {}) {
   await waitFrames(page, 3);
 }
 
+// A new page on the workbench, loaded and ready; console errors and page errors are collected
+// into the returned array.
+async function openWorkbench(context) {
+  const { page, problems } = await openWorkbench(context);
+  return { page, problems };
+}
+
+// File > Open example > FILE through the menus; checks the log says it opened.
+async function openExample(page, file) {
+  await clickItem(page, 'File');
+  await clickItem(page, 'File>Open example', { hoverOnly: true });
+  await clickItem(page, `File>Open example>${file}`);
+  const st = await status(page);
+  assert.ok(st.log.some((l) => l.startsWith(`opened ${file}`)), st.log.join('\n'));
+}
+
 test('workbench loads, menus work, bad input is reported, project survives reload', async () => {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
-  page.on('pageerror', (e) => problems.push(String(e)));
-
-  await page.goto(baseUrl);
-  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
+  const { page, problems } = await openWorkbench(context);
   await waitFrames(page, 5);
   let st = await status(page);
   assert.strictEqual(st.project, 'Two-mode flexible structure');
   assert.deepStrictEqual(st.framebuffer, [1280, 800]);
 
   // File > Open example > statespace_bode.json through the menus.
-  await clickItem(page, 'File');
-  await clickItem(page, 'File>Open example', { hoverOnly: true });
-  await clickItem(page, 'File>Open example>statespace_bode.json');
-  st = await status(page);
-  assert.ok(st.log.some((l) => l.startsWith('opened statespace_bode.json')), st.log.join('\n'));
+  await openExample(page, 'statespace_bode.json');
 
   // Help > About opens the About window.
   await clickItem(page, 'Help');
@@ -191,21 +197,12 @@ test('workbench loads, menus work, bad input is reported, project survives reloa
 
 test('a long study runs off the main thread, reports progress and can be cancelled', async () => {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
-  page.on('pageerror', (e) => problems.push(String(e)));
-  await page.goto(baseUrl);
-  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
+  const { page, problems } = await openWorkbench(context);
   assert.strictEqual(await page.evaluate(() => self.crossOriginIsolated), true);
   let st = await status(page);
   assert.strictEqual(st.threads, 1, 'the WASM build must have shared-memory threads');
 
-  await clickItem(page, 'File');
-  await clickItem(page, 'File>Open example', { hoverOnly: true });
-  await clickItem(page, 'File>Open example>block_with_hole.json');
-  st = await status(page);
-  assert.ok(st.log.some((l) => l.startsWith('opened block_with_hole.json')), st.log.join('\n'));
+  await openExample(page, 'block_with_hole.json');
 
   // The 81-sample sweep takes minutes in the browser; it must not block the page.
   await clickItem(page, 'Studies>modal_sweep>Run');

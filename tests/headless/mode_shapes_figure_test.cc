@@ -15,6 +15,7 @@
 
 #include "io/project.h"
 #include "plot/plot.h"
+#include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
 
@@ -23,16 +24,9 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-struct Rgb {
-  int r, g, b;
-};
-Rgb PixelAt(const headless::Image& img, int x, int y) {
-  const unsigned char* p = &img.rgba[((size_t)y * img.width + x) * 4];
-  return {p[0], p[1], p[2]};
-}
-bool NearColor(Rgb a, Rgb b, int tol) {
-  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-}
+using test::NearColor;
+using test::PixelAt;
+using test::Rgb;
 // Whether a pixel of colour c lies within `radius` px of p.
 bool ColorNear(const headless::Image& img, ImVec2 p, Rgb c, int radius) {
   for (int dy = -radius; dy <= radius; ++dy)

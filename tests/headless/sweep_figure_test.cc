@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "io/project.h"
+#include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
 
@@ -14,16 +15,9 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-struct Rgb {
-  int r, g, b;
-};
-Rgb PixelAt(const headless::Image& img, int x, int y) {
-  const unsigned char* p = &img.rgba[((size_t)y * img.width + x) * 4];
-  return {p[0], p[1], p[2]};
-}
-bool NearColor(Rgb a, Rgb b, int tol) {
-  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
-}
+using test::NearColor;
+using test::PixelAt;
+using test::Rgb;
 
 TEST(HeadlessSweepFigure, ModeSwitchesAreMarkedWhereTheTableSays) {
   io::Json doc = io::Json::parse(io::ReadTextFile(kAssets + "/examples/block_with_hole.json"));
