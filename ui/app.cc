@@ -635,7 +635,7 @@ void App::BodeView() {
     StartSpec(spec);
     figure_states_[key].fit = true;
     bode_dirty_ = false;
-    PollJobs();  // a short job (or the browser build, which runs it inline) is done already
+    PollJobs();  // picks up a job that already finished (a single-threaded build runs it inline)
   }
   if (running || !ResultOf(key)) {
     ImGui::TextDisabled("computing...");
