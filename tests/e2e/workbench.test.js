@@ -112,7 +112,12 @@ async function clickItem(page, name, { hoverOnly = false } = {}) {
 // A new page on the workbench, loaded and ready; console errors and page errors are collected
 // into the returned array.
 async function openWorkbench(context) {
-  const { page, problems } = await openWorkbench(context);
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('pageerror', (e) => problems.push(String(e)));
+  await page.goto(baseUrl);
+  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
   return { page, problems };
 }
 
