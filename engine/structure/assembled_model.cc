@@ -1,5 +1,8 @@
 #include "structure/assembled_model.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace ew::structure {
 
 void NumberFreeDofs(const std::vector<bool>& used, const std::vector<bool>& fixed,
@@ -12,6 +15,59 @@ void NumberFreeDofs(const std::vector<bool>& used, const std::vector<bool>& fixe
     model.full_to_free[d] = static_cast<long>(model.free_dofs.size());
     model.free_dofs.push_back(d);
   }
+}
+
+SparseMatrix AssembleIdenticalElements(long n, const std::vector<long>& element_dofs,
+                                       const Eigen::MatrixXd& A, bool skip_zero_entries) {
+  const long k = A.rows();
+  const long elements = k > 0 ? static_cast<long>(element_dofs.size()) / k : 0;
+  std::vector<std::pair<int, int>> local;  // (r, c) of the element matrix, column by column
+  for (int c = 0; c < k; ++c)
+    for (int r = 0; r < k; ++r)
+      if (!skip_zero_entries || A(r, c) != 0.0) local.emplace_back(r, c);
+  // Pattern: every column's rows with repetitions (counting sort), then sorted and unique.
+  std::vector<int> start(n + 1, 0);
+  for (long e = 0; e < elements; ++e) {
+    const long* d = element_dofs.data() + e * k;
+    for (const auto& [r, c] : local)
+      if (d[r] >= 0 && d[c] >= 0) ++start[d[c] + 1];
+  }
+  for (long j = 0; j < n; ++j) start[j + 1] += start[j];
+  std::vector<int> rows(start[n]);
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (long e = 0; e < elements; ++e) {
+      const long* d = element_dofs.data() + e * k;
+      for (const auto& [r, c] : local)
+        if (d[r] >= 0 && d[c] >= 0) rows[next[d[c]]++] = static_cast<int>(d[r]);
+    }
+  }
+  SparseMatrix S(n, n);
+  long nnz = 0;
+  for (long j = 0; j < n; ++j) {
+    auto first = rows.begin() + start[j], last = rows.begin() + start[j + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    start[j] = static_cast<int>(nnz);
+    nnz = std::copy(first, last, rows.begin() + nnz) - rows.begin();
+  }
+  start[n] = static_cast<int>(nnz);
+  S.resizeNonZeros(nnz);
+  std::copy(start.begin(), start.end(), S.outerIndexPtr());
+  std::copy(rows.begin(), rows.begin() + nnz, S.innerIndexPtr());
+  double* values = S.valuePtr();
+  std::fill(values, values + nnz, 0.0);
+  const int* inner = S.innerIndexPtr();
+  for (long e = 0; e < elements; ++e) {
+    const long* d = element_dofs.data() + e * k;
+    for (const auto& [r, c] : local) {
+      if (d[r] < 0 || d[c] < 0) continue;
+      const int* p = std::lower_bound(inner + start[d[c]], inner + start[d[c] + 1],
+                                      static_cast<int>(d[r]));
+      values[p - inner] += A(r, c);
+    }
+  }
+  return S;
 }
 
 AssembledModel EliminateDofs(long n_full, const Triplets& K, const Triplets& M,

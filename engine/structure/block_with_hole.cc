@@ -122,36 +122,22 @@ BlockWithHoleModel BuildBlockWithHole(const BlockWithHoleSpec& spec) {
   for (int i = 0; i < g.nx; ++i) fixed[2 * i + 1] = true;  // rollers: v = 0 on the bottom row
   out.fe.mass = spec.material.rho * spec.depth * g.dx * g.dy * solid_count;
   NumberFreeDofs(used, fixed, out.fe);
-  // Second pass: element matrices straight into the free numbering (fixed dofs skipped).
-  Triplets K, M;
-  K.reserve(static_cast<size_t>(solid_count) * 64);
-  M.reserve(static_cast<size_t>(solid_count) * 32);
+  // Second pass: the free dofs of every solid element (−1 where fixed), then K and M straight
+  // into compressed storage (M: the consistent mass couples u with u and v with v only).
+  std::vector<long> element_dofs;
+  element_dofs.reserve(static_cast<size_t>(solid_count) * 8);
   for (int j = 0; j < nye; ++j)
     for (int i = 0; i < nxe; ++i) {
       if (!out.solid[static_cast<size_t>(j) * nxe + i]) continue;
-      const int nodes[4] = {j * g.nx + i, j * g.nx + i + 1, (j + 1) * g.nx + i,
-                            (j + 1) * g.nx + i + 1};
-      long dofs[8];
-      for (int n = 0; n < 4; ++n) {
-        dofs[2 * n] = out.fe.full_to_free[2 * nodes[n]];
-        dofs[2 * n + 1] = out.fe.full_to_free[2 * nodes[n] + 1];
-      }
-      for (int c = 0; c < 8; ++c) {
-        if (dofs[c] < 0) continue;
-        for (int r = 0; r < 8; ++r) {
-          if (dofs[r] < 0) continue;
-          K.emplace_back(static_cast<int>(dofs[r]), static_cast<int>(dofs[c]), el.K(r, c));
-          if (el.M(r, c) != 0.0)
-            M.emplace_back(static_cast<int>(dofs[r]), static_cast<int>(dofs[c]), el.M(r, c));
-        }
+      for (int node : {j * g.nx + i, j * g.nx + i + 1, (j + 1) * g.nx + i, (j + 1) * g.nx + i + 1}) {
+        element_dofs.push_back(out.fe.full_to_free[2 * node]);
+        element_dofs.push_back(out.fe.full_to_free[2 * node + 1]);
       }
     }
   const long n_free = static_cast<long>(out.fe.free_dofs.size());
-  out.fe.K.resize(n_free, n_free);
-  out.fe.K.setFromTriplets(K.begin(), K.end());
-  Triplets().swap(K);
-  out.fe.M.resize(n_free, n_free);
-  out.fe.M.setFromTriplets(M.begin(), M.end());
+  // swap, not assignment: Eigen 3.4's SparseMatrix would copy the temporary.
+  AssembleIdenticalElements(n_free, element_dofs, el.K, false).swap(out.fe.K);
+  AssembleIdenticalElements(n_free, element_dofs, el.M, true).swap(out.fe.M);
 
   out.actuator_node = (g.ny / 2) * g.nx;  // middle of the left edge (ny odd)
   const int sensor_row = spec.sensor == BlockSensor::kTopRight

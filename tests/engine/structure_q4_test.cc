@@ -169,6 +169,37 @@ TEST(BlockWithHole, StiffnessIsSymmetricWithOneRigidBodyMode) {
   EXPECT_LT((K * ux).norm(), 1e-12 * K.norm());
 }
 
+TEST(BlockWithHole, DirectAssemblyEqualsTheTripletSumBitForBit) {
+  // The element triplets in element order, summed by setFromTriplets (the assembly before
+  // AssembleIdenticalElements): same pattern, same values to the last bit.
+  BlockWithHoleModel m = BuildBlockWithHole(Spec(21, 41, 30));
+  const Q4Matrices el = PlaneStrainQ4(0.6 / 20, 0.3 / 40, 0.6, ElasticMaterial{});
+  Triplets K, M;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 20; ++i) {
+      if (!m.solid[j * 20 + i]) continue;
+      long d[8];
+      int n = 0;
+      for (int node : {j * 21 + i, j * 21 + i + 1, (j + 1) * 21 + i, (j + 1) * 21 + i + 1}) {
+        d[n++] = m.fe.full_to_free[2 * node];
+        d[n++] = m.fe.full_to_free[2 * node + 1];
+      }
+      for (int c = 0; c < 8; ++c)
+        for (int r = 0; r < 8; ++r) {
+          if (d[r] < 0 || d[c] < 0) continue;
+          K.emplace_back(static_cast<int>(d[r]), static_cast<int>(d[c]), el.K(r, c));
+          if (el.M(r, c) != 0.0) M.emplace_back(static_cast<int>(d[r]), static_cast<int>(d[c]), el.M(r, c));
+        }
+    }
+  SparseMatrix Kt(m.fe.size(), m.fe.size()), Mt(m.fe.size(), m.fe.size());
+  Kt.setFromTriplets(K.begin(), K.end());
+  Mt.setFromTriplets(M.begin(), M.end());
+  EXPECT_EQ(m.fe.K.nonZeros(), Kt.nonZeros());
+  EXPECT_EQ(m.fe.M.nonZeros(), Mt.nonZeros());
+  EXPECT_EQ((m.fe.K - Kt).cwiseAbs().sum(), 0.0);
+  EXPECT_EQ((m.fe.M - Mt).cwiseAbs().sum(), 0.0);
+}
+
 void ExpectInputError(const BlockWithHoleSpec& s, const std::string& text) {
   try {
     s.Validate("block");
