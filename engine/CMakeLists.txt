@@ -19,6 +19,16 @@ if(NOT EIGENWORK_WASM)
   target_link_libraries(ew_engine PUBLIC ${CSDP_LIBRARY} ${CSDP_LAPACK_LIBRARY} ${CSDP_BLAS_LIBRARY})
   target_compile_definitions(ew_engine PUBLIC EIGENWORK_HAVE_CSDP=1)
 endif()
+# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev): an optional shift-invert factorization of
+# engine/modal for comparison (LinearSolver::kCholmodSupernodal); native only, the WASM build
+# has the engine's own supernodal Cholesky (engine/sparse) and Eigen's simplicial LDLT.
+if(NOT EIGENWORK_WASM)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+  target_include_directories(ew_engine SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(ew_engine PUBLIC ${CHOLMOD_LIBRARY})
+  target_compile_definitions(ew_engine PUBLIC EIGENWORK_HAVE_CHOLMOD=1)
+endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ew_engine PRIVATE -Wall -Wextra -Wno-unused-parameter)
 endif()

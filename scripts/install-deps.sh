@@ -10,12 +10,12 @@ mkdir -p "$CACHE/src"
 PKGS=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libspectra-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev
-  libsdp-dev
+  libsdp-dev libsuitesparse-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   emscripten binaryen
   chromium fonts-dejavu-core
-  python3 dpkg-dev xz-utils
+  python3 python3-scipy dpkg-dev xz-utils
 )
 
 missing=()

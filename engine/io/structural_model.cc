@@ -128,6 +128,7 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
     act = s.modal.actuator_dofs;
   } else {
     structure::AssembledModel fe;
+    modal::ModalOptions solver = s.modal.solver;
     if (s.type == "beam") {
       fe = structure::AssembleBeam(std::get<structure::BeamModel>(s.spec));
       for (size_t i = 0; i < s.modal.actuator_dofs.size(); ++i)
@@ -138,6 +139,8 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
                                           "model.modal.sensors[" + std::to_string(i) + "].dof");
     } else {
       structure::BlockWithHoleModel b = structure::BuildBlockWithHole(std::get<structure::BlockWithHoleSpec>(s.spec));
+      // The grid's nested dissection: less fill than AMD (docs/validation_notes/block_with_hole.md).
+      if (solver.ordering.empty()) solver.ordering = b.NestedDissectionOrdering();
       fe = std::move(b.fe);
       act = {b.actuator_dof};
       sensors = {modal::ModalSensor{b.sensor_dof, modal::SensorKind::kDisplacement}};
@@ -145,7 +148,7 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
     a.mass_kg = fe.mass;
     a.free_dofs = fe.size();
     a.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    a.modes = modal::ComputeModes(fe.K, fe.M, s.modal.solver);
+    a.modes = modal::ComputeModes(fe.K, fe.M, solver);
   }
   if (!a.modes.ok()) return a;
   modal::ModalBasis basis = modal::BasisFromResult(a.modes);

@@ -1,12 +1,20 @@
 #include "modal/modal_analysis.h"
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
+
+#include "sparse/supernodal_cholesky.h"
+
+#ifdef EIGENWORK_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 namespace ew::modal {
 
@@ -17,57 +25,176 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// y = (K − σM)⁻¹ x through a sparse LDLᵀ; the operator interface Spectra's shift-invert
-/// generalized solver expects (rows, cols, set_shift, perform_op). With a given elimination
-/// order the matrix is permuted once (P A Pᵀ) and factored without further reordering;
-/// otherwise Eigen's AMD ordering is used.
-class LdltShiftInvert {
+using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+/// P with P x = x reordered so that entry k is x(ordering[k]) (ordering[k]: index eliminated
+/// k-th), i.e. P A Pᵀ is A in elimination order.
+Permutation EliminationPermutation(const std::vector<int>& ordering) {
+  Permutation P(static_cast<Eigen::Index>(ordering.size()));
+  for (size_t k = 0; k < ordering.size(); ++k) P.indices()[ordering[k]] = static_cast<int>(k);
+  return P;
+}
+
+/// A factorization of A = K − σM (symmetric positive definite for σ below the spectrum) and
+/// y = A⁻¹ x with it.
+class Factorization {
  public:
-  using Scalar = double;
-  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
-  LdltShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const std::vector<int>& ordering)
-      : K_(K), M_(M) {
-    if (!ordering.empty()) {
-      P_.resize(static_cast<Eigen::Index>(ordering.size()));
-      for (size_t k = 0; k < ordering.size(); ++k) P_.indices()[ordering[k]] = static_cast<int>(k);
-      permuted_ = true;
-    }
+  virtual ~Factorization() = default;
+  /// False if A is not positive definite (or the backend failed).
+  virtual bool Compute(const SparseMatrix& A, const std::vector<int>& ordering) = 0;
+  virtual void Solve(const double* x, double* y) const = 0;
+  virtual long FactorEntries() const = 0;
+  /// The factor as P A Pᵀ = L Lᵀ with separate triangular solves, if the backend has them.
+  virtual const sparse::SupernodalCholesky* Cholesky() const { return nullptr; }
+};
+
+class SupernodalFactorization final : public Factorization {
+ public:
+  bool Compute(const SparseMatrix& A, const std::vector<int>& ordering) override {
+    return llt_.Analyze(A, ordering) && llt_.Factorize(A);
   }
-  Eigen::Index rows() const { return K_.rows(); }
-  Eigen::Index cols() const { return K_.cols(); }
-  void set_shift(double sigma) {
-    SparseMatrix A = K_ - sigma * M_;
-    if (permuted_) {
+  void Solve(const double* x, double* y) const override { llt_.Solve(x, y); }
+  long FactorEntries() const override { return llt_.factor_entries(); }
+  const sparse::SupernodalCholesky* Cholesky() const override { return &llt_; }
+
+ private:
+  sparse::SupernodalCholesky llt_;
+};
+
+/// Eigen's simplicial LDLᵀ: AMD, or the given order applied once as P A Pᵀ.
+class SimplicialFactorization final : public Factorization {
+ public:
+  bool Compute(const SparseMatrix& A, const std::vector<int>& ordering) override {
+    if (!ordering.empty()) {
+      P_ = EliminationPermutation(ordering);
       SparseMatrix B;
       B = A.twistedBy(P_);
       natural_.compute(B);
-      ok_ = natural_.info() == Eigen::Success && (natural_.vectorD().array() > 0).all();
-    } else {
-      amd_.compute(A);
       // A negative pivot means σ is not below the spectrum (or K is indefinite).
-      ok_ = amd_.info() == Eigen::Success && (amd_.vectorD().array() > 0).all();
+      return natural_.info() == Eigen::Success && (natural_.vectorD().array() > 0).all();
     }
+    amd_.compute(A);
+    return amd_.info() == Eigen::Success && (amd_.vectorD().array() > 0).all();
   }
-  void perform_op(const double* x_in, double* y_out) const {
-    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
-    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
-    if (permuted_) {
+  void Solve(const double* x_in, double* y_out) const override {
+    const long n = P_.size() > 0 ? P_.size() : amd_.rows();
+    Eigen::Map<const Eigen::VectorXd> x(x_in, n);
+    Eigen::Map<Eigen::VectorXd> y(y_out, n);
+    if (P_.size() > 0) {
       Eigen::VectorXd xp = P_ * x;
       y.noalias() = P_.transpose() * natural_.solve(xp);
     } else {
       y.noalias() = amd_.solve(x);
     }
   }
-  bool ok() const { return ok_; }
+  long FactorEntries() const override {
+    return P_.size() > 0 ? natural_.matrixL().nestedExpression().nonZeros() + P_.size()
+                         : amd_.matrixL().nestedExpression().nonZeros() + amd_.rows();
+  }
 
  private:
-  const SparseMatrix& K_;
-  const SparseMatrix& M_;
-  bool permuted_ = false;
   Permutation P_;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amd_;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural_;
-  bool ok_ = false;
+};
+
+#ifdef EIGENWORK_HAVE_CHOLMOD
+/// CHOLMOD's supernodal LLᵀ (its dense kernels are the system BLAS/LAPACK). With a given order
+/// the matrix is permuted once and CHOLMOD told to keep it; otherwise CHOLMOD chooses.
+class CholmodFactorization final : public Factorization {
+ public:
+  CholmodFactorization() { llt_.cholmod().print = 1; }  // errors only: "not positive definite" is a status
+  bool Compute(const SparseMatrix& A, const std::vector<int>& ordering) override {
+    if (!ordering.empty()) {
+      P_ = EliminationPermutation(ordering);
+      SparseMatrix B;
+      B = A.twistedBy(P_);
+      llt_.cholmod().nmethods = 1;
+      llt_.cholmod().method[0].ordering = CHOLMOD_NATURAL;
+      llt_.compute(B);
+    } else {
+      llt_.compute(A);
+    }
+    lnz_ = static_cast<long>(llt_.cholmod().lnz);
+    return llt_.info() == Eigen::Success;
+  }
+  void Solve(const double* x_in, double* y_out) const override {
+    const long n = llt_.rows();
+    Eigen::Map<const Eigen::VectorXd> x(x_in, n);
+    Eigen::Map<Eigen::VectorXd> y(y_out, n);
+    if (P_.size() > 0) {
+      Eigen::VectorXd xp = P_ * x;
+      y.noalias() = P_.transpose() * llt_.solve(xp);
+    } else {
+      y.noalias() = llt_.solve(x);
+    }
+  }
+  long FactorEntries() const override { return lnz_; }
+
+ private:
+  Permutation P_;
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt_;
+  long lnz_ = 0;
+};
+#endif
+
+std::unique_ptr<Factorization> MakeFactorization(LinearSolver solver, std::string& name) {
+  switch (solver) {
+    case LinearSolver::kSimplicialLdlt:
+      name = "simplicial-ldlt";
+      return std::make_unique<SimplicialFactorization>();
+    case LinearSolver::kCholmodSupernodal:
+#ifdef EIGENWORK_HAVE_CHOLMOD
+      name = "cholmod-supernodal";
+      return std::make_unique<CholmodFactorization>();
+#else
+      return nullptr;  // rejected by ModalOptions::Validate
+#endif
+    case LinearSolver::kAuto:
+    case LinearSolver::kSupernodalLlt:
+      break;
+  }
+  name = "supernodal-llt";
+  return std::make_unique<SupernodalFactorization>();
+}
+
+/// y = (K − σM)⁻¹ x with K − σM already factorized: the operator interface of Spectra's
+/// generalized shift-invert solver (rows, cols, set_shift, perform_op).
+class ShiftInvertOperator {
+ public:
+  using Scalar = double;
+  ShiftInvertOperator(const Factorization& factor, long n) : factor_(factor), n_(n) {}
+  Eigen::Index rows() const { return n_; }
+  Eigen::Index cols() const { return n_; }
+  void set_shift(double) {}  // the factorization is done by ComputeModes, timed on its own
+  void perform_op(const double* x_in, double* y_out) const { factor_.Solve(x_in, y_out); }
+
+ private:
+  const Factorization& factor_;
+  long n_;
+};
+
+/// y = L⁻¹ P M Pᵀ L⁻ᵀ x for P (K − σM) Pᵀ = L Lᵀ: the shift-invert problem in standard
+/// symmetric form. Its eigenvalues are θ = 1/(λ − σ) and its eigenvectors ψ = Lᵀ P φ, so Lanczos
+/// runs with the plain inner product; the generalized solver needs about 8 products with M per
+/// step for its M-inner products (measured on the 201 × 401 block), this form one.
+class StandardFormOperator {
+ public:
+  using Scalar = double;
+  StandardFormOperator(const sparse::SupernodalCholesky& llt, const SparseMatrix& M)
+      : llt_(llt), M_(M), work_(M.rows()), mw_(M.rows()) {}
+  Eigen::Index rows() const { return M_.rows(); }
+  Eigen::Index cols() const { return M_.rows(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    llt_.SolveLt(x_in, work_.data());
+    mw_.noalias() = M_ * work_;
+    llt_.SolveL(mw_.data(), y_out);
+  }
+
+ private:
+  const sparse::SupernodalCholesky& llt_;
+  const SparseMatrix& M_;
+  mutable Eigen::VectorXd work_, mw_;
 };
 
 ModalResult Fail(ModalStatus status, std::string message) {
@@ -131,7 +258,18 @@ std::string ModalOptions::Validate() const {
   if (max_iterations < 1) return "max_iterations: expected at least 1";
   if (!(tolerance > 0)) return "tolerance: expected a positive number";
   if (!(rigid_body_tolerance >= 0)) return "rigid_body_tolerance: expected a number >= 0";
+  if (linear_solver == LinearSolver::kCholmodSupernodal && !CholmodAvailable())
+    return "linear_solver: cholmod_supernodal is not available in this build (CHOLMOD is "
+           "native-only); use auto, supernodal_llt or simplicial_ldlt";
   return {};
+}
+
+bool CholmodAvailable() {
+#ifdef EIGENWORK_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
 }
 
 long FirstSignificantEntry(const Eigen::VectorXd& phi) {
@@ -202,7 +340,6 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
     if (!(sigma < 0)) sigma = -1.0;
   }
 
-  using BOp = Spectra::SparseSymMatProd<double>;
   if (!options.ordering.empty()) {
     std::vector<bool> seen(n, false);
     bool valid = static_cast<long>(options.ordering.size()) == n;
@@ -215,35 +352,63 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
       return Fail(ModalStatus::kInvalidOptions,
                   "ordering: expected a permutation of the " + std::to_string(n) + " free dofs");
   }
-  LdltShiftInvert op(K, M, options.ordering);
-  BOp bop(M);
+  std::string solver_name;
+  std::unique_ptr<Factorization> factor = MakeFactorization(options.linear_solver, solver_name);
   auto t0 = Clock::now();
-  Spectra::SymGEigsShiftSolver<LdltShiftInvert, BOp, Spectra::GEigsMode::ShiftInvert> solver(
-      op, bop, k, ncv, sigma);  // factorizes K − σM
+  const bool factorized = factor->Compute(SparseMatrix(K - sigma * M), options.ordering);
   auto t1 = Clock::now();
-  if (!op.ok()) {
+  if (!factorized) {
     std::ostringstream s;
-    s << "LDLT of K - sigma*M failed or is indefinite at sigma = " << sigma
+    s << "factorization (" << solver_name << ") of K - sigma*M failed or is indefinite at sigma = "
+      << sigma
       << " (K must be positive semi-definite, M positive definite, sigma below all eigenvalues)";
     return Fail(ModalStatus::kFactorizationFailed, s.str());
   }
-  solver.init();
-  solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
-                 Spectra::SortRule::SmallestAlge);
-  auto t2 = Clock::now();
   ModalResult r;
   r.method = "shift-invert";
+  r.linear_solver = solver_name;
+  r.factor_entries = factor->FactorEntries();
+  r.shift = sigma;
   r.factorization_seconds = Seconds(t0, t1);
-  r.solve_seconds = Seconds(t1, t2);
-  r.iterations = static_cast<int>(solver.num_iterations());
-  if (solver.info() != Spectra::CompInfo::Successful) {
+  bool converged = false;
+  if (const sparse::SupernodalCholesky* llt = factor->Cholesky()) {
+    StandardFormOperator op(*llt, M);
+    Spectra::SymEigsSolver<StandardFormOperator> solver(op, k, ncv);
+    solver.init();
+    // θ = 1/(λ − σ) > 0: the largest θ are the lowest λ; sorted descending, λ comes ascending.
+    solver.compute(Spectra::SortRule::LargestAlge, options.max_iterations, options.tolerance,
+                   Spectra::SortRule::LargestAlge);
+    r.iterations = static_cast<int>(solver.num_iterations());
+    converged = solver.info() == Spectra::CompInfo::Successful;
+    if (converged) {
+      r.eigenvalues = (sigma + solver.eigenvalues().array().inverse()).matrix();
+      const Eigen::MatrixXd psi = solver.eigenvectors();
+      r.modes.resize(n, psi.cols());
+      for (long i = 0; i < psi.cols(); ++i) llt->SolveLt(psi.col(i).data(), r.modes.col(i).data());
+    }
+  } else {
+    using BOp = Spectra::SparseSymMatProd<double>;
+    ShiftInvertOperator op(*factor, n);
+    BOp bop(M);
+    Spectra::SymGEigsShiftSolver<ShiftInvertOperator, BOp, Spectra::GEigsMode::ShiftInvert> solver(
+        op, bop, k, ncv, sigma);
+    solver.init();
+    solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
+                   Spectra::SortRule::SmallestAlge);
+    r.iterations = static_cast<int>(solver.num_iterations());
+    converged = solver.info() == Spectra::CompInfo::Successful;
+    if (converged) {
+      r.eigenvalues = solver.eigenvalues();
+      r.modes = solver.eigenvectors();
+    }
+  }
+  r.solve_seconds = Seconds(t1, Clock::now());
+  if (!converged) {
     r.status = ModalStatus::kNotConverged;
     r.message = "Spectra shift-invert did not converge in " +
                 std::to_string(options.max_iterations) + " restarts (try a larger ncv)";
     return r;
   }
-  r.eigenvalues = solver.eigenvalues();
-  r.modes = solver.eigenvectors();
   Finish(K, M, options, r);
   return r;
 }

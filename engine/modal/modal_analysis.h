@@ -15,8 +15,22 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 enum class ModalMethod {
   kAuto,         // dense up to `dense_limit` dofs, shift-invert above
   kDense,        // Eigen::GeneralizedSelfAdjointEigenSolver on dense copies
-  kShiftInvert,  // Spectra SymGEigsShiftSolver, (K − σM)⁻¹ by a sparse LDLᵀ (Eigen Simplicial)
+  kShiftInvert,  // Spectra SymGEigsShiftSolver, (K − σM)⁻¹ by a sparse factorization
 };
+
+/// The sparse factorization of K − σM behind the shift-invert operator.
+/// With kSupernodalLlt the Lanczos iteration runs on the equivalent standard symmetric problem
+/// L⁻¹ P M Pᵀ L⁻ᵀ ψ = ψ / (λ − σ) (P (K − σM) Pᵀ = L Lᵀ, φ = Pᵀ L⁻ᵀ ψ), which needs no
+/// M-inner products; the other factorizations use Spectra's generalized shift-invert solver.
+enum class LinearSolver {
+  kAuto,               // kSupernodalLlt
+  kSupernodalLlt,      // ew::sparse::SupernodalCholesky: multifrontal, Eigen dense blocks (all builds)
+  kSimplicialLdlt,     // Eigen::SimplicialLDLT, column by column (all builds)
+  kCholmodSupernodal,  // SuiteSparse CHOLMOD supernodal LLᵀ (native builds: EIGENWORK_HAVE_CHOLMOD)
+};
+
+/// True when this build has CHOLMOD (LinearSolver::kCholmodSupernodal).
+bool CholmodAvailable();
 
 struct ModalOptions {
   int num_modes = 8;                   // k lowest modes
@@ -33,10 +47,12 @@ struct ModalOptions {
   /// exactly 0 (a solver returns them as round-off of either sign, e.g. λ ≈ 3e-4 on the
   /// 201 × 401 block whose first flexible λ is 2.3e8). 0 disables the snapping.
   double rigid_body_tolerance = 1e-12;
-  /// Fill-reducing elimination order for the LDLᵀ of K − σM: ordering[k] = the free dof
-  /// eliminated k-th (a permutation of 0 … n−1). Empty: AMD. A model that knows its geometry
-  /// does better, e.g. BlockWithHoleModel::NestedDissectionOrdering() (≈ 1.7× faster
-  /// factorization than AMD on the 201 × 401 block).
+  LinearSolver linear_solver = LinearSolver::kAuto;
+  /// Fill-reducing elimination order for the factorization of K − σM: ordering[k] = the free
+  /// dof eliminated k-th (a permutation of 0 … n−1). Empty: AMD (CHOLMOD: its own choice of
+  /// AMD or METIS). A model that knows its geometry does better, e.g.
+  /// BlockWithHoleModel::NestedDissectionOrdering() (201 × 401 block: 2.8e9 flops of
+  /// factorization against 4.3e9 with AMD; docs/validation_notes/block_with_hole.md).
   std::vector<int> ordering;
 
   /// Empty if valid, otherwise a message naming the option and the violated constraint.
@@ -49,6 +65,9 @@ struct ModalResult {
   ModalStatus status = ModalStatus::kOk;
   std::string message;
   std::string method;           // "dense" or "shift-invert"
+  std::string linear_solver;    // shift-invert: "supernodal-llt", "simplicial-ldlt" or "cholmod-supernodal"
+  long factor_entries = 0;      // shift-invert: stored entries of the factor of K − σM
+  double shift = 0.0;           // shift-invert: the σ used (rad²/s²)
   Eigen::VectorXd eigenvalues;  // λ_r = ω_r², ascending
   Eigen::VectorXd omega;        // rad/s, √max(λ, 0) (rigid-body modes: 0)
   Eigen::MatrixXd modes;        // n × k; φᵀ M φ = 1; first significant entry positive
@@ -59,6 +78,7 @@ struct ModalResult {
   Eigen::VectorXd relative_residuals;
   double residual_max = 0.0;    // max of relative_residuals
   int rigid_body_modes = 0;     // number of eigenvalues snapped to 0
+  /// Shift-invert: factorization of K − σM (symbolic analysis included); Lanczos iterations.
   double factorization_seconds = 0.0, solve_seconds = 0.0;
   int iterations = 0;
 

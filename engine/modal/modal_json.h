@@ -1,7 +1,8 @@
 // JSON reader for modal-analysis options:
 //   {"num_modes": 8, "method": "auto" | "dense" | "shift_invert", "shift": -1e6,
 //    "dense_limit": 600, "ncv": 0, "max_iterations": 1000, "tolerance": 1e-10,
-//    "rigid_body_tolerance": 1e-12}
+//    "rigid_body_tolerance": 1e-12,
+//    "linear_solver": "auto" | "supernodal_llt" | "simplicial_ldlt" | "cholmod_supernodal"}
 #pragma once
 
 #include "io/json_reader.h"

@@ -82,6 +82,44 @@ TEST(ModalAnalysis, NestedDissectionOrderingGivesTheSameModes) {
                              " free dofs");
 }
 
+TEST(ModalAnalysis, EveryLinearSolverGivesTheSameModes) {
+  // Supernodal (the default), Eigen's simplicial LDLT and, in native builds, CHOLMOD; with AMD
+  // and with the grid's nested dissection.
+  structure::BlockWithHoleModel m = Block(41, 81, 30);
+  ModalOptions base{.num_modes = 6, .method = ModalMethod::kShiftInvert,
+                    .linear_solver = LinearSolver::kSimplicialLdlt};
+  const ModalResult ref = ComputeModes(m.fe.K, m.fe.M, base);
+  ASSERT_TRUE(ref.ok()) << ref.message;
+  EXPECT_EQ(ref.linear_solver, "simplicial-ldlt");
+  std::vector<std::pair<LinearSolver, std::string>> solvers = {
+      {LinearSolver::kAuto, "supernodal-llt"}, {LinearSolver::kSupernodalLlt, "supernodal-llt"}};
+  if (CholmodAvailable()) solvers.push_back({LinearSolver::kCholmodSupernodal, "cholmod-supernodal"});
+  for (const auto& [solver, name] : solvers)
+    for (bool nested : {false, true}) {
+      ModalOptions o = base;
+      o.linear_solver = solver;
+      if (nested) o.ordering = m.NestedDissectionOrdering();
+      const ModalResult r = ComputeModes(m.fe.K, m.fe.M, o);
+      ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+      EXPECT_EQ(r.linear_solver, name);
+      EXPECT_GT(r.factor_entries, m.fe.size());
+      EXPECT_EQ(r.rigid_body_modes, 1);
+      for (int i = 1; i < 6; ++i)
+        EXPECT_NEAR(r.eigenvalues(i), ref.eigenvalues(i), 1e-10 * ref.eigenvalues(i)) << name << " mode " << i + 1;
+      for (int i = 0; i < 6; ++i) EXPECT_GT(Mac(r.modes.col(i), ref.modes.col(i)), 1 - 1e-9) << name;
+      EXPECT_LT(r.residual_max, 1e-10) << name;
+    }
+  if (!CholmodAvailable()) {
+    ModalOptions o = base;
+    o.linear_solver = LinearSolver::kCholmodSupernodal;
+    const ModalResult r = ComputeModes(m.fe.K, m.fe.M, o);
+    EXPECT_EQ(r.status, ModalStatus::kInvalidOptions);
+    EXPECT_EQ(r.message,
+              "linear_solver: cholmod_supernodal is not available in this build (CHOLMOD is "
+              "native-only); use auto, supernodal_llt or simplicial_ldlt");
+  }
+}
+
 TEST(ModalAnalysis, ShiftInvertOnTheThesisBCantilever) {
   structure::AssembledModel fe = structure::AssembleBeam(structure::ThesisBCantilever());
   ModalResult r = ComputeModes(fe.K, fe.M, {.num_modes = 3, .method = ModalMethod::kShiftInvert});

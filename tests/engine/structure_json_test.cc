@@ -95,6 +95,19 @@ TEST(StructureJson, ModalOptions) {
   io::Json bad = Parse(R"({"shift": 5})");
   EXPECT_EQ(ErrorOf([&] { modal::ParseModalOptions(io::JsonReader(bad, "settings")); }),
             "settings.shift: expected a negative shift (below the rigid-body eigenvalue 0), got 5");
+  io::Json simplicial = Parse(R"({"linear_solver": "simplicial_ldlt"})");
+  EXPECT_EQ(modal::ParseModalOptions(io::JsonReader(simplicial, "settings")).linear_solver,
+            modal::LinearSolver::kSimplicialLdlt);
+  io::Json cholmod = Parse(R"({"linear_solver": "cholmod_supernodal"})");
+  if (modal::CholmodAvailable()) {
+    EXPECT_EQ(modal::ParseModalOptions(io::JsonReader(cholmod, "settings")).linear_solver,
+              modal::LinearSolver::kCholmodSupernodal);
+  } else {
+    EXPECT_EQ(ErrorOf([&] { modal::ParseModalOptions(io::JsonReader(cholmod, "settings")); }),
+              "settings.linear_solver: expected a linear solver of this build: cholmod_supernodal "
+              "is native-only (auto, supernodal_llt or simplicial_ldlt), got the string "
+              "\"cholmod_supernodal\"");
+  }
 }
 
 }  // namespace
