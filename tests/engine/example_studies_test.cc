@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "io/project.h"
+#include "io/structural_model.h"
+#include "structure/block_with_hole.h"
 #include "study/study.h"
 
 namespace ew {
@@ -61,6 +63,38 @@ TEST(ExampleStudies, BlockStudiesRunOnACoarseMesh) {
   int flagged = 0;
   for (const auto& row : sweep.tables[1].second.rows) flagged += row.back().get<int>();
   EXPECT_EQ(*sweep.Find("mode_switches"), flagged);
+}
+
+TEST(ExampleStudies, BottomSensorBlockOnACoarseMesh) {
+  // 21 x 201 nodes: the coarsest grid on which both Hy = 5 % (a multiple of 200/200 %) and the
+  // sensor row 0.051 m (34 x 0.0015 m) lie on grid lines; the validation block must pass here
+  // too, since neither the mass nor the rigid-body mode depends on the mesh.
+  std::string text = io::ReadTextFile(kExamples + "block_with_hole_bottom_sensor.json");
+  io::Json doc = io::Json::parse(text);
+  doc["model"]["block"]["nx"] = 21;
+  doc["model"]["block"]["ny"] = 201;
+  io::Project p = io::ParseProject(doc.dump(), "coarse block, bottom sensor");
+  ASSERT_EQ(p.studies.size(), 1u);
+  const StudySpec& spec = *p.FindStudy("modal");
+  StudyResult modal = RunStudy(p, spec, {});
+  ASSERT_EQ(modal.status, StudyStatus::kOk) << modal.message;
+  ASSERT_EQ(modal.checks.size(), spec.references.size());
+  for (const auto& c : modal.checks) EXPECT_TRUE(c.pass) << c.reference.quantity << ": " << c.value;
+  EXPECT_GT(*modal.Find("omega_2"), 1e4);
+  EXPECT_LT(*modal.Find("residual_max"), 1e-9);
+}
+
+TEST(ExampleStudies, BottomSensorIsTheNodeAt51mmOnTheFullMesh) {
+  // Figure 6-8: 17 % of Ly above the bottom. On 201 x 401 nodes that is node row 68 exactly
+  // (68 x 0.3/400 m = 0.051 m), rightmost column: node 68 * 201 + 200.
+  io::Project p = io::LoadProjectFile(kExamples + "block_with_hole_bottom_sensor.json");
+  const auto& spec = std::get<structure::BlockWithHoleSpec>(p.model.structure->spec);
+  EXPECT_EQ(spec.sensor, structure::BlockSensor::kRightEdgeHeight);
+  structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
+  EXPECT_EQ(m.sensor_node, 68 * 201 + 200);
+  EXPECT_TRUE(m.NodePosition(m.sensor_node).isApprox(Eigen::Vector2d(0.6, 0.051), 1e-12));
+  EXPECT_EQ(m.fe.free_dofs[m.sensor_dof], 2L * m.sensor_node);  // u: displacement in x
+  EXPECT_NEAR(m.fe.mass, 737.1, 1e-9);
 }
 
 TEST(ExampleStudies, ModalSweepRejectsAHoleOffTheGrid) {
