@@ -379,6 +379,7 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
     solver.compute(Spectra::SortRule::LargestAlge, options.max_iterations, options.tolerance,
                    Spectra::SortRule::LargestAlge);
     r.iterations = static_cast<int>(solver.num_iterations());
+    r.operations = static_cast<int>(solver.num_operations());
     converged = solver.info() == Spectra::CompInfo::Successful;
     if (converged) {
       r.eigenvalues = (sigma + solver.eigenvalues().array().inverse()).matrix();
@@ -396,6 +397,7 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
     solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
                    Spectra::SortRule::SmallestAlge);
     r.iterations = static_cast<int>(solver.num_iterations());
+    r.operations = static_cast<int>(solver.num_operations());
     converged = solver.info() == Spectra::CompInfo::Successful;
     if (converged) {
       r.eigenvalues = solver.eigenvalues();

@@ -80,7 +80,8 @@ struct ModalResult {
   int rigid_body_modes = 0;     // number of eigenvalues snapped to 0
   /// Shift-invert: factorization of K − σM (symbolic analysis included); Lanczos iterations.
   double factorization_seconds = 0.0, solve_seconds = 0.0;
-  int iterations = 0;
+  int iterations = 0;           // shift-invert: Lanczos restarts
+  int operations = 0;           // shift-invert: applications of (K − σM)⁻¹ (one solve each)
 
   bool ok() const { return status == ModalStatus::kOk; }
 };
