@@ -51,8 +51,8 @@ struct ModalOptions {
   /// Fill-reducing elimination order for the factorization of K − σM: ordering[k] = the free
   /// dof eliminated k-th (a permutation of 0 … n−1). Empty: AMD (CHOLMOD: its own choice of
   /// AMD or METIS). A model that knows its geometry does better, e.g.
-  /// BlockWithHoleModel::NestedDissectionOrdering() (201 × 401 block: 2.8e9 flops of
-  /// factorization against 4.3e9 with AMD; docs/validation_notes/block_with_hole.md).
+  /// BlockWithHoleModel::NestedDissectionOrdering() (201 × 401 block: 2.6e9 flops of
+  /// factorization against 4.6e9 with AMD; docs/validation_notes/block_with_hole.md).
   std::vector<int> ordering;
 
   /// Empty if valid, otherwise a message naming the option and the violated constraint.
