@@ -376,11 +376,20 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
   const auto& v = shown.validation;
   const size_t nv = v.models.size();
   const size_t curves = std::min<size_t>(w.error_curves, nv);
+  // A validation model at a sample is exact (|E/G| ~ 1e-16); a floor 6 decades below the
+  // envelope's peak keeps the log axis readable.
+  double peak = 0.0;
+  for (double e : v.envelope) peak = std::max(peak, e);
+  const double floor = peak > 0 ? 1e-6 * peak : 1e-16;
+  auto floored = [floor](std::vector<double> y) {
+    for (double& e : y) e = std::max(e, floor);
+    return y;
+  };
   for (size_t c = 0; c < curves; ++c) {
     const size_t j = curves == 1 ? 0 : c * (nv - 1) / (curves - 1);
     Series s{c == 0 ? "validation models" : "",
              v.omega,
-             v.models[j].relative_error,
+             floored(v.models[j].relative_error),
              SeriesKind::kLine,
              LineStyle::kSolid,
              0,
@@ -400,7 +409,7 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
     s.width = r.mo == shown.mo ? 2.5f : 1.2f;
     for (size_t j = 0; j < r.validation.models.size(); ++j) {
       s.x.push_back(vpoints((long)j, 0));
-      s.y.push_back(std::max(r.validation.models[j].gap, 1e-16));
+      s.y.push_back(std::max(r.validation.models[j].gap, 1e-6 * std::max(r.validation.gap_inf, 1e-300)));
     }
     right.series.push_back(std::move(s));
   }
