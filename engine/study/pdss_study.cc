@@ -409,7 +409,8 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
     s.width = r.mo == shown.mo ? 2.5f : 1.2f;
     for (size_t j = 0; j < r.validation.models.size(); ++j) {
       s.x.push_back(vpoints((long)j, 0));
-      s.y.push_back(std::max(r.validation.models[j].gap, 1e-6 * std::max(r.validation.gap_inf, 1e-300)));
+      s.y.push_back(
+          std::max(r.validation.models[j].gap, 1e-6 * std::max(r.validation.gap_inf, 1e-300)));
     }
     right.series.push_back(std::move(s));
   }
