@@ -195,6 +195,12 @@ PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
 // ---------------------------------------------------------------------------------------------
 // Figures
 
+// Curves against the first parameter: lines for one parameter; with several, the validation
+// grid runs through the other parameters too, so its points are drawn as markers.
+SeriesKind AlongFirstParameter(const PdssSettings& w) {
+  return w.names.size() == 1 ? SeriesKind::kLine : SeriesKind::kMarkers;
+}
+
 std::string EntryName(const pdss::ElementClassification& e, long i, long j) {
   const long n = e.states;
   const char* m = i < n ? (j < n ? "A" : "B") : (j < n ? "C" : "D");
@@ -245,14 +251,14 @@ Figure ElementFigure(char which, const pdss::PdssModel& pm, int mo, const PdssSe
     panel.title = EntryName(e, i, j) +
                   (e.Kind(i, j) == pdss::ElementKind::kVarying ? " (varying)" : " (fixed)");
     panel.x_label = w.names[0];
-    Series truth{"local models (validation grid)", {}, {}, SeriesKind::kLine};
+    Series truth{"local models (validation grid)", {}, {}, AlongFirstParameter(w)};
     truth.color = 0;
     truth.width = 1.5f;
     for (size_t k = 0; k < vlocal.size(); ++k) {
       truth.x.push_back(vpoints((long)k, 0));
       truth.y.push_back(Entry(vlocal[k], i, j));
     }
-    Series fit{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
+    Series fit{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
     for (long k = 0; k < vpoints.rows(); ++k) {
       fit.x.push_back(vpoints(k, 0));
       fit.y.push_back(pm.Augmented(vpoints.row(k).transpose())(i, j));
@@ -405,7 +411,7 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
   right.y_label = "delta_nu";
   right.y_scale = AxisScale::kLog10;
   for (const auto& r : res) {
-    Series s{"mo = " + std::to_string(r.mo), {}, {}, SeriesKind::kLine};
+    Series s{"mo = " + std::to_string(r.mo), {}, {}, AlongFirstParameter(w)};
     s.width = r.mo == shown.mo ? 2.5f : 1.2f;
     for (size_t j = 0; j < r.validation.models.size(); ++j) {
       s.x.push_back(vpoints((long)j, 0));
@@ -435,10 +441,10 @@ Figure EigenfrequencyFigure(const OrderResult& shown, const PdssSettings& w,
   b.x_label = "w1 [rad/s]";
   b.y_label = "|G(jw)| at the peak";
   b.y_scale = AxisScale::kLog10;
-  Series at{"true", {}, {}, SeriesKind::kLine, LineStyle::kSolid, 0},
-      ap{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
-  Series bt{"true", {}, {}, SeriesKind::kLine, LineStyle::kSolid, 0},
-      bp{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
+  Series at{"true", {}, {}, AlongFirstParameter(w), LineStyle::kSolid, 0},
+      ap{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
+  Series bt{"true", {}, {}, AlongFirstParameter(w), LineStyle::kSolid, 0},
+      bp{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
   for (size_t j = 0; j < shown.validation.models.size(); ++j) {
     const auto& c = shown.validation.models[j];
     if (std::isfinite(c.omega1_true)) {

@@ -117,6 +117,27 @@ TEST(PdssStudy, CancelStopsTheStudy) {
   EXPECT_EQ(r.status, StudyStatus::kCancelled) << r.message;
 }
 
+TEST(PdssStudy, TwoParametersOnATensorGrid) {
+  // Two masses given by two plain parameters: 3 × 3 samples, mo = 2 has j_max = 9 = N (full rank,
+  // an interpolant), mo = 1 a least-squares fit; 4 × 4 validation models.
+  const char* text = R"({"eigenwork": 1, "name": "two parameters", "model": {"type": "lumped",
+      "network": {"parameters": [{"name": "ma", "value": 1}, {"name": "mb", "value": 1}],
+                  "masses": [{"mass": "ma"}, {"mass": "mb"}], "springs": [{"i": 0, "j": 1, "k": 900}]},
+      "modal": {"solver": {"num_modes": 2}, "damping": [0, 0.02], "actuators": [0], "sensors": [{"dof": 1}]}},
+    "studies": [{"name": "p", "type": "pdss", "settings": {
+      "parameters": [{"name": "ma", "from": 0.5, "to": 1.5, "samples": 3}, {"name": "mb", "values": [0.5, 1, 1.5]}],
+      "orders": [1, 2], "validation": {"points": 4, "w_min": 10, "w_max": 100, "frequencies": 50}}}]})";
+  io::Project p = io::ParseProject(text, "two parameters");
+  StudyResult r = RunStudy(p, p.studies[0], {});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
+  EXPECT_EQ(*r.Find("samples"), 9.0);
+  EXPECT_EQ(*r.Find("validation_models"), 16.0);
+  EXPECT_LT(*r.Find("r2_mo2"), 1e-9);  // 9 samples, 9 coefficients
+  EXPECT_GT(*r.Find("r2_mo1"), 1e-3);
+  EXPECT_FALSE(HasLog(r, "underdetermined"));
+  EXPECT_EQ(r.FindFigure("error")->panels[1].series[0].kind, SeriesKind::kMarkers);
+}
+
 std::string ParseError(io::Json settings, const std::string& model = "two_mass.json") {
   io::Json doc = io::Json::parse(io::ReadTextFile(kExamples + model));
   doc["studies"] = io::Json::array({{{"name", "p"}, {"type", "pdss"}, {"settings", settings}}});
