@@ -25,26 +25,43 @@ struct Indicators {
   double r2, e_tot, gap_inf, gap_2;
 };
 
+// The 4 local models are cheap (4 eigen-solves); the 81 true models and the 20 fits and
+// validations are computed once, by the first test that needs them (each test runs in its own
+// process under ctest, so the expensive checks share one test).
 class PdssBlock : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
+  static io::StructuralModel Model() {
     io::Project project =
         io::LoadProjectFile(EW_SOURCE_DIR "/assets/examples/block_with_hole.json");
     io::StructuralModel model = *project.model.structure;  // 8 modes, ζ = 0.005
     auto& spec = std::get<structure::BlockWithHoleSpec>(model.spec);
     spec.nx = 21;
     spec.ny = 201;
+    return model;
+  }
+  static void SetUpTestSuite() {
     points_ = Eigen::MatrixXd(4, 1);
     points_ << 5, 32, 59, 85;
-    set_ = new SampleSet(SampleStructure(model, {"Hy_percent"}, points_));
+    set_ = new SampleSet(SampleStructure(Model(), {"Hy_percent"}, points_));
     ASSERT_TRUE(set_->ok) << set_->message;
+    masks_ = new std::map<int, std::string>();
+    for (ModeOrder order : {ModeOrder::kFrequency, ModeOrder::kShape}) {
+      LocalModelOptions lo;
+      lo.modes = 4;
+      lo.order = order;
+      PdssOptions po;
+      po.max_order = 3;
+      (*masks_)[int(order)] = FitPdss(points_, LocalModels(*set_, lo), po).elements.MaskText();
+    }
+  }
+  static void Validate() {
+    if (results_) return;
     vpoints_ = TensorGrid(Eigen::VectorXd::Constant(1, 5), Eigen::VectorXd::Constant(1, 85), {81});
-    SampleSet vset = SampleStructure(model, {"Hy_percent"}, vpoints_);
+    SampleSet vset = SampleStructure(Model(), {"Hy_percent"}, vpoints_);
     ASSERT_TRUE(vset.ok) << vset.message;
     std::vector<lti::StateSpace> truth;
     for (size_t j = 0; j < vset.samples.size(); ++j) truth.push_back(TrueModel(vset, j));
     results_ = new std::map<std::tuple<int, int, int>, Indicators>();
-    masks_ = new std::map<int, std::string>();
     for (ModeOrder order : {ModeOrder::kFrequency, ModeOrder::kShape}) {
       LocalModelOptions lo;
       lo.modes = 4;
@@ -62,7 +79,6 @@ class PdssBlock : public ::testing::Test {
           vo.w_max = 5e4;
           const ValidationResult v = ValidatePdss(m, vpoints_, truth, vo);
           (*results_)[{int(order), int(u), mo}] = {m.residual_norm, v.e_tot, v.gap_inf, v.gap_2};
-          if (mo == 3) (*masks_)[int(order)] = m.elements.MaskText();
         }
     }
   }
@@ -70,6 +86,7 @@ class PdssBlock : public ::testing::Test {
     delete set_;
     delete results_;
     delete masks_;
+    results_ = nullptr;
   }
   static const Indicators& At(ModeOrder o, int mo,
                               Underdetermined u = Underdetermined::kMinimumNorm) {
@@ -115,7 +132,10 @@ TEST_F(PdssBlock, ShapeOrderingSwapsModes2And3Between36And70Percent) {
   EXPECT_EQ(sel[3], (std::vector<int>{0, 1, 2, 3}));
 }
 
-TEST_F(PdssBlock, GapIndicatorsOfTables62And63) {
+TEST_F(PdssBlock, Tables62And63) {
+  Validate();
+  ASSERT_NE(results_, nullptr);
+  // --- Gap indicators ---
   // Table 6-2 and 6-3 agree on the gap indicators to the printed digits (mo = 3: 4.32e-4 and
   // 4.34e-4); they come from the rigid-body residue, which both orderings share.
   const double gap_inf[2] = {1.46e-2, 2.08e-3}, gap_2[2] = {8.70e-3, 1.21e-3};
@@ -141,9 +161,8 @@ TEST_F(PdssBlock, GapIndicatorsOfTables62And63) {
       }
     EXPECT_LT(At(o, 3).gap_inf, 0.2 * At(o, 2).gap_inf);
   }
-}
 
-TEST_F(PdssBlock, ShapeOrderingBeatsFrequencyOrderingOnEtot) {
+  // --- E_tot: the shape ordering beats the frequency ordering ---
   for (int mo = 1; mo <= 5; ++mo)
     EXPECT_LT(At(ModeOrder::kShape, mo, Underdetermined::kMinimumNormScaled).e_tot,
               At(ModeOrder::kFrequency, mo, Underdetermined::kMinimumNormScaled).e_tot)
@@ -153,9 +172,8 @@ TEST_F(PdssBlock, ShapeOrderingBeatsFrequencyOrderingOnEtot) {
     EXPECT_GT(At(o, 1).e_tot, At(o, 2).e_tot);
     EXPECT_GT(At(o, 2).e_tot, At(o, 3).e_tot);
   }
-}
 
-TEST_F(PdssBlock, ResidualsOfTheLeastSquares) {
+  // --- Residuals of the least squares ---
   // r2 of mo = 1, 2 is dominated by the misfit of the −ω² entries (ω2 ≈ 1.5e4 rad/s), which on
   // 21 × 201 are several % off the full mesh (20 elements across Lx): within 20 % of the
   // full-mesh tables here (the example study compares the full mesh). From mo = 3 on the 4
