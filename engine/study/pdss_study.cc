@@ -195,6 +195,12 @@ PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
 // ---------------------------------------------------------------------------------------------
 // Figures
 
+// Curves against the first parameter: lines for one parameter; with several, the validation
+// grid runs through the other parameters too, so its points are drawn as markers.
+SeriesKind AlongFirstParameter(const PdssSettings& w) {
+  return w.names.size() == 1 ? SeriesKind::kLine : SeriesKind::kMarkers;
+}
+
 std::string EntryName(const pdss::ElementClassification& e, long i, long j) {
   const long n = e.states;
   const char* m = i < n ? (j < n ? "A" : "B") : (j < n ? "C" : "D");
@@ -245,14 +251,14 @@ Figure ElementFigure(char which, const pdss::PdssModel& pm, int mo, const PdssSe
     panel.title = EntryName(e, i, j) +
                   (e.Kind(i, j) == pdss::ElementKind::kVarying ? " (varying)" : " (fixed)");
     panel.x_label = w.names[0];
-    Series truth{"local models (validation grid)", {}, {}, SeriesKind::kLine};
+    Series truth{"local models (validation grid)", {}, {}, AlongFirstParameter(w)};
     truth.color = 0;
     truth.width = 1.5f;
     for (size_t k = 0; k < vlocal.size(); ++k) {
       truth.x.push_back(vpoints((long)k, 0));
       truth.y.push_back(Entry(vlocal[k], i, j));
     }
-    Series fit{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
+    Series fit{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
     for (long k = 0; k < vpoints.rows(); ++k) {
       fit.x.push_back(vpoints(k, 0));
       fit.y.push_back(pm.Augmented(vpoints.row(k).transpose())(i, j));
@@ -376,11 +382,20 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
   const auto& v = shown.validation;
   const size_t nv = v.models.size();
   const size_t curves = std::min<size_t>(w.error_curves, nv);
+  // A validation model at a sample is exact (|E/G| ~ 1e-16); a floor 6 decades below the
+  // envelope's peak keeps the log axis readable.
+  double peak = 0.0;
+  for (double e : v.envelope) peak = std::max(peak, e);
+  const double floor = peak > 0 ? 1e-6 * peak : 1e-16;
+  auto floored = [floor](std::vector<double> y) {
+    for (double& e : y) e = std::max(e, floor);
+    return y;
+  };
   for (size_t c = 0; c < curves; ++c) {
     const size_t j = curves == 1 ? 0 : c * (nv - 1) / (curves - 1);
     Series s{c == 0 ? "validation models" : "",
              v.omega,
-             v.models[j].relative_error,
+             floored(v.models[j].relative_error),
              SeriesKind::kLine,
              LineStyle::kSolid,
              0,
@@ -396,11 +411,12 @@ Figure ErrorFigure(const std::vector<OrderResult>& res, const OrderResult& shown
   right.y_label = "delta_nu";
   right.y_scale = AxisScale::kLog10;
   for (const auto& r : res) {
-    Series s{"mo = " + std::to_string(r.mo), {}, {}, SeriesKind::kLine};
+    Series s{"mo = " + std::to_string(r.mo), {}, {}, AlongFirstParameter(w)};
     s.width = r.mo == shown.mo ? 2.5f : 1.2f;
     for (size_t j = 0; j < r.validation.models.size(); ++j) {
       s.x.push_back(vpoints((long)j, 0));
-      s.y.push_back(std::max(r.validation.models[j].gap, 1e-16));
+      s.y.push_back(
+          std::max(r.validation.models[j].gap, 1e-6 * std::max(r.validation.gap_inf, 1e-300)));
     }
     right.series.push_back(std::move(s));
   }
@@ -425,10 +441,10 @@ Figure EigenfrequencyFigure(const OrderResult& shown, const PdssSettings& w,
   b.x_label = "w1 [rad/s]";
   b.y_label = "|G(jw)| at the peak";
   b.y_scale = AxisScale::kLog10;
-  Series at{"true", {}, {}, SeriesKind::kLine, LineStyle::kSolid, 0},
-      ap{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
-  Series bt{"true", {}, {}, SeriesKind::kLine, LineStyle::kSolid, 0},
-      bp{"PDSS", {}, {}, SeriesKind::kLine, LineStyle::kDashed, 1};
+  Series at{"true", {}, {}, AlongFirstParameter(w), LineStyle::kSolid, 0},
+      ap{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
+  Series bt{"true", {}, {}, AlongFirstParameter(w), LineStyle::kSolid, 0},
+      bp{"PDSS", {}, {}, AlongFirstParameter(w), LineStyle::kDashed, 1};
   for (size_t j = 0; j < shown.validation.models.size(); ++j) {
     const auto& c = shown.validation.models[j];
     if (std::isfinite(c.omega1_true)) {
