@@ -126,7 +126,9 @@ Json CoarseBlock() {
   doc["model"]["block"]["nx"] = 13;  // 12 x 10 elements of 0.05 x 0.03 m, hole 6 x 2 elements
   doc["model"]["block"]["ny"] = 11;
   doc["model"]["block"]["Hy_percent"] = 20;
-  doc["studies"].erase(1);
+  // Only the `modal` study: the sweep and pdss studies run on their own (full) mesh, on whose grid
+  // the coarse picks below are not nodes.
+  while (doc["studies"].size() > 1) doc["studies"].erase(doc["studies"].size() - 1);
   return doc;
 }
 

@@ -81,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(AllBackends, BackendFixtureTest,
 
 TEST(LyapunovLmi, CsdpReturnsTheLyapunovSolution) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP() << "CSDP is not compiled into this build";
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   const fixtures::Reference ref = fixtures::LyapunovLmi();
   const Result r = csdp.Solve(ref.problem, ref.x0);
   ASSERT_TRUE(r.ok()) << r.BriefReport();
@@ -115,7 +115,7 @@ TEST(Csdp, ExplainsSmoothCosts) {
 
 TEST(Csdp, InfeasibleLmiIsReportedInfeasible) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP();
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   // x ≥ 1 (as a 1×1 LMI x − 1 ⪰ 0) and x ≤ 0 (bound) cannot both hold.
   Problem p;
   p.AddVariable("x", -kInf, 0.0);
@@ -127,7 +127,7 @@ TEST(Csdp, InfeasibleLmiIsReportedInfeasible) {
 
 TEST(Csdp, LmiWithLinearInequalityAndBounds) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP();
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   // min 2x + y  s.t.  [[x−1, 1.5], [1.5, x−1]] ⪰ 0 (eigenvalues x − 1 ± 1.5, so x ≥ 2.5),
   // x + y ≥ 3, y ≤ 1. Closed form: 2x + y = x + (x + y) ≥ 2.5 + 3 = 5.5, attained at
   // x = 2.5, y = 0.5 (which meets y ≤ 1): both the LMI and the linear row are active.
@@ -153,7 +153,7 @@ TEST(Csdp, ExplainsEqualities) {
   p.AddVariable("x");
   p.AddLinearCost(Vec::Ones(1));
   p.AddLinearEquality("x = 1", Mat::Ones(1, 1), Vec::Ones(1));
-  if (!CsdpSolver().available()) GTEST_SKIP();
+  ASSERT_TRUE(CsdpSolver().available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   EXPECT_EQ(CsdpSolver().Supports(p).explanation,
             "the CSDP backend does not take linear equalities (eliminate them by parameterizing "
             "the affine set)");

@@ -116,11 +116,6 @@ TEST(OptimBadInput, OptionsNameTheOption) {
 }
 
 TEST(OptimBadInput, ThrowingUserFunctionIsASolverErrorNotACrash) {
-#ifdef __EMSCRIPTEN__
-  // The WASM engine is compiled without exception catching (TOOLCHAIN.md #7): a throw from a
-  // user function aborts there. Native builds catch it and return kSolverError.
-  GTEST_SKIP() << "ew_engine is built without -fexceptions for WASM";
-#endif
   Problem p;
   p.AddVariable("x", -1, 1);
   int calls = 0;
@@ -205,7 +200,7 @@ TEST(OptimCancel, CallbackStopsEveryBackend) {
 
 TEST(OptimCancel, CsdpHonoursAStopRequestedAtTheStart) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP();
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   const fixtures::Reference ref = fixtures::LyapunovLmi();
   SolveOptions o;
   o.progress = [](const Progress&) { return false; };
@@ -215,7 +210,7 @@ TEST(OptimCancel, CsdpHonoursAStopRequestedAtTheStart) {
 
 TEST(OptimCancel, CsdpStopsMidSolveThroughUserExit) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP();
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   const fixtures::Reference ref = fixtures::LyapunovLmi();
   int last_iteration = -1;
   SolveOptions o;
@@ -231,7 +226,7 @@ TEST(OptimCancel, CsdpStopsMidSolveThroughUserExit) {
 
 TEST(OptimProgress, CsdpReportsEveryIteration) {
   CsdpSolver csdp;
-  if (!csdp.available()) GTEST_SKIP();
+  ASSERT_TRUE(csdp.available()) << "CSDP is compiled into every build (EIGENWORK_HAVE_CSDP)";
   const fixtures::Reference ref = fixtures::LyapunovLmi();
   std::vector<Progress> log;
   SolveOptions o;
