@@ -1,12 +1,14 @@
 // H∞ norm of lightly damped systems (thesis A's regime, every mode ζ = 0.005) of order 8, 16 and
-// 64 (issue 4). Built natively and to WASM; natively the same systems also go through GNU
-// Octave's norm(sys, Inf) (octave-control, SLICOT AB13DD), timed inside one Octave process
-// (tic/toc per call, median over the same number of calls: no process start-up in the numbers).
+// 64 (issue 4), in a dense random basis and in modal form. Built natively and to WASM; natively
+// the same systems also go through GNU Octave's norm(sys, Inf) (octave-control, SLICOT AB13DD),
+// timed inside one Octave process (tic/toc per call, median over the same number of calls: no
+// process start-up in the numbers). REF "hamiltonian_test" is our own Bruinsma–Steinbuch
+// iteration alone (HinfMethod::kHamiltonian), the default before the modal bound.
 //
-// Equal accuracy: our HinfNorm returns the norm to about 1e-13 relative (two-step iteration at
-// tolerance 1e-8, then golden-section polish), so Octave is timed at AB13DD tolerance 1e-10
-// (REF tool "octave"); Octave's default tolerance, 0.01 (a 1 % bound), is timed as well (REF
-// tool "octave_tol_0.01"). The relative difference of the norms is printed for both.
+// Equal accuracy: our HinfNorm returns the norm to about 1e-12 relative (tolerance 1e-8 on the
+// certified upper bound; the reported value is attained at the polished peak), so Octave is timed
+// at AB13DD tolerance 1e-10 (REF tool "octave"); Octave's default tolerance, 0.01 (a 1 % bound),
+// is timed as well (REF tool "octave_tol_0.01"). The relative difference of the norms is printed.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -39,7 +41,7 @@ struct Random {
 
 // Modal model with order/2 modes, ωn log-spaced over [1, 1000] rad/s (jittered), ζ = 0.005,
 // random input and output vectors, in a dense random basis (condition number below ~10).
-ew::lti::StateSpace LightlyDamped(int order, unsigned seed) {
+ew::lti::StateSpace LightlyDamped(int order, unsigned seed, bool dense_basis) {
   Random r(seed);
   const int n = order;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
@@ -50,6 +52,7 @@ ew::lti::StateSpace LightlyDamped(int order, unsigned seed) {
   }
   Eigen::MatrixXd B(n, 1), C(1, n);
   for (long i = 0; i < n; ++i) B(i) = r.Normal(), C(i) = r.Normal();
+  if (!dense_basis) return {A, B, C, Eigen::MatrixXd::Zero(1, 1)};
   Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
   for (long i = 0; i < n; ++i)
     for (long j = 0; j < n; ++j) T(i, j) += 0.3 * r.Normal() / std::sqrt(n);
@@ -57,25 +60,47 @@ ew::lti::StateSpace LightlyDamped(int order, unsigned seed) {
   return {T * A * Ti, T * B, C * Ti, Eigen::MatrixXd::Zero(1, 1)};
 }
 
-std::string CaseName(int order) { return "hinf_lightly_damped_order" + std::to_string(order); }
+// The dense basis (A full) is the general case and the closed loops' (plant, controller and
+// weight coupled); the modal form (A real block diagonal, the same poles and residues) is how the
+// engine's structural models arrive.
+std::string CaseName(int order, bool dense_basis) {
+  return std::string(dense_basis ? "hinf_lightly_damped_order" : "hinf_modal_form_order") + std::to_string(order);
+}
 
 }  // namespace
 
 int main() {
-  const std::vector<int> orders = {8, 16, 64};
+  std::vector<int> orders;
+  std::vector<bool> dense;
+  std::vector<std::string> names;
   std::vector<ew::lti::StateSpace> systems;
   std::vector<double> ours;
-  for (int order : orders) {
-    systems.push_back(LightlyDamped(order, 4000 + order));
-    const ew::lti::StateSpace& s = systems.back();
+  for (bool dense_basis : {true, false})
+    for (int order : {8, 16, 64}) {
+      orders.push_back(order);
+      dense.push_back(dense_basis);
+      names.push_back(CaseName(order, dense_basis));
+      systems.push_back(LightlyDamped(order, 4000 + order, dense_basis));
+    }
+  for (size_t k = 0; k < systems.size(); ++k) {
+    const int order = orders[k];
+    const ew::lti::StateSpace& s = systems[k];
     ew::lti::HinfResult h;
-    ew::bench::Case(CaseName(order), [&] { h = ew::lti::HinfNorm(s); }, kReps);
+    ew::bench::Case(names[k], [&] { h = ew::lti::HinfNorm(s); }, kReps);
     if (h.status != ew::lti::HinfStatus::kOk) {
       std::printf("order %d: %s\n", order, h.message.c_str());
       return 1;
     }
-    std::printf("order %d: ||G||inf = %.15g at %.10g rad/s, %d iterations\n", order, h.norm,
-                h.peak_frequency, h.iterations);
+    std::printf("%s: ||G||inf = %.15g at %.10g rad/s, %d Hamiltonian iterations, %d intervals: %s\n",
+                names[k].c_str(), h.norm, h.peak_frequency, h.iterations, h.intervals, h.message.c_str());
+    // The Hamiltonian test alone (what the engine did before the modal bound), for the record.
+    ew::lti::HinfOptions hamiltonian;
+    hamiltonian.method = ew::lti::HinfMethod::kHamiltonian;
+    ew::lti::HinfResult hh;
+    ew::bench::Reference(names[k], "hamiltonian_test",
+                         ew::bench::MedianSeconds([&] { hh = ew::lti::HinfNorm(s, hamiltonian); }, kReps), kReps);
+    std::printf("%s: Hamiltonian test alone %.15g, |modal/hamiltonian - 1| = %.1e\n", names[k].c_str(),
+                hh.norm, std::fabs(h.norm / hh.norm - 1.0));
     ours.push_back(h.norm);
   }
 #ifndef __EMSCRIPTEN__
@@ -104,8 +129,8 @@ int main() {
     const int i = static_cast<int>(row[1]) - 1;
     const bool tight = row[0] < 1e-3;
     const std::string tool = tight ? "octave" : "octave_tol_0.01";
-    ew::bench::Reference(CaseName(orders[i]), tool, row[3], static_cast<int>(row[4]));
-    std::printf("order %d: %s norm(sys, Inf, %g) = %.15g, |ours/octave - 1| = %.1e\n", orders[i],
+    ew::bench::Reference(names[i], tool, row[3], static_cast<int>(row[4]));
+    std::printf("%s: %s norm(sys, Inf, %g) = %.15g, |ours/octave - 1| = %.1e\n", names[i].c_str(),
                 tool.c_str(), row[0], row[2], std::fabs(ours[i] / row[2] - 1.0));
   }
 #endif

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/input_error.h"
@@ -63,6 +64,152 @@ std::pair<double, double> GoldenMax(const std::function<double(double)>& f, doub
   }
   return fc > fd ? std::make_pair(fc, w(c)) : std::make_pair(fd, w(d));
 }
+
+// Pole–residue form of a diagonalizable model, G(s) = D + Σ_i c_i b_iᵀ/(s − λ_i): c_i is column i
+// of C V, b_iᵀ row i of V⁻¹ B, for A V = V diag(λ).
+struct PoleResidue {
+  Eigen::VectorXcd lambda;
+  Eigen::MatrixXcd C;     // p × n
+  Eigen::MatrixXcd B;     // n × m
+  Eigen::MatrixXcd D;     // p × m
+  Eigen::VectorXd rnorm;  // ‖c_i‖ ‖b_iᵀ‖ = ‖R_i‖₂ of the rank-one residue R_i = c_i b_iᵀ
+  double condition = 1.0; // estimate of cond(V)
+  bool siso = false;      // then r holds the residues c_i b_i and d0 = D
+  Eigen::VectorXcd r;
+  std::complex<double> d0;
+};
+
+// The diagonal blocks of a real block-diagonal A with 1×1 and 2×2 blocks (the engine's modal
+// models), as (first row, size); empty when A is not of that form.
+std::vector<std::pair<long, long>> DiagonalBlocks(const Eigen::MatrixXd& A) {
+  const long n = A.rows();
+  std::vector<std::pair<long, long>> blocks;
+  for (long i = 0; i < n;) {
+    const long size = (i + 1 < n && (A(i + 1, i) != 0.0 || A(i, i + 1) != 0.0)) ? 2 : 1;
+    blocks.emplace_back(i, size);
+    i += size;
+  }
+  for (const auto& [first, size] : blocks)
+    for (long r = first; r < first + size; ++r)
+      for (long c = 0; c < n; ++c)
+        if ((c < first || c >= first + size) && A(r, c) != 0.0) return {};
+  return blocks;
+}
+
+// Eigen-decomposition of A into pole–residue form: block by block for a block-diagonal A, else
+// one dense eigenvalue problem with eigenvectors. Returns false if the eigenvalue problem fails.
+bool MakePoleResidue(const StateSpace& s, PoleResidue* pr) {
+  const long n = s.states();
+  using Cd = std::complex<double>;
+  pr->D = s.D.cast<Cd>();
+  pr->lambda.resize(n);
+  const auto blocks = DiagonalBlocks(s.A);
+  if (!blocks.empty()) {
+    pr->B.resize(n, s.inputs());
+    pr->C.resize(s.outputs(), n);
+    pr->condition = 1.0;
+    for (const auto& [i, size] : blocks) {
+      if (size == 1) {
+        pr->lambda[i] = s.A(i, i);
+        pr->B.row(i) = s.B.row(i).cast<Cd>();
+        pr->C.col(i) = s.C.col(i).cast<Cd>();
+        continue;
+      }
+      Eigen::EigenSolver<Eigen::Matrix2d> es(s.A.block<2, 2>(i, i), true);
+      if (es.info() != Eigen::Success) return false;
+      const Eigen::Matrix2cd V = es.eigenvectors();
+      const Eigen::Matrix2cd Vi = V.inverse();
+      const Eigen::JacobiSVD<Eigen::Matrix2cd> svd(V);
+      const double smin = svd.singularValues()(1);
+      pr->condition = std::max(pr->condition, smin > 0 ? svd.singularValues()(0) / smin : kInf);
+      pr->lambda.segment<2>(i) = es.eigenvalues();
+      pr->B.middleRows<2>(i) = Vi * s.B.middleRows(i, 2).cast<Cd>();
+      pr->C.middleCols<2>(i) = s.C.middleCols(i, 2).cast<Cd>() * V;
+    }
+  } else {
+    // Real modal form first (A P = P Λ_r with Λ_r real block diagonal: real LU instead of a
+    // complex one, a third of the cost), then the blocks as above.
+    Eigen::EigenSolver<Eigen::MatrixXd> es(s.A, true);
+    if (es.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd P = es.pseudoEigenvectors();
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(P);
+    const double rc = lu.rcond();
+    if (!(rc > 0)) return false;
+    const StateSpace real_modal{es.pseudoEigenvalueMatrix(), lu.solve(s.B), s.C * P, s.D};
+    if (DiagonalBlocks(real_modal.A).empty() || !MakePoleResidue(real_modal, pr)) return false;
+    pr->condition /= rc;
+    return true;
+  }
+  pr->rnorm.resize(n);
+  for (long i = 0; i < n; ++i) pr->rnorm[i] = pr->C.col(i).norm() * pr->B.row(i).norm();
+  pr->siso = s.inputs() == 1 && s.outputs() == 1;
+  if (pr->siso) {
+    pr->r = pr->C.row(0).transpose().cwiseProduct(pr->B.col(0));
+    pr->d0 = pr->D(0, 0);
+  }
+  return true;
+}
+
+// 1/(jω − λ) without the scaling of the library's complex division (|jω − λ| is far from
+// overflow and underflow for any model that passed the pole checks).
+inline std::complex<double> InverseOfJwMinus(double w, std::complex<double> l) {
+  const double x = -l.real(), y = w - l.imag(), den = x * x + y * y;
+  return {x / den, -y / den};
+}
+
+// σ_max(G(jω)) of the pole–residue form.
+double SigmaModal(const PoleResidue& pr, double w) {
+  const long n = pr.lambda.size();
+  if (pr.siso) {
+    std::complex<double> g = pr.d0;
+    for (long i = 0; i < n; ++i) g += pr.r[i] * InverseOfJwMinus(w, pr.lambda[i]);
+    return std::sqrt(std::norm(g));
+  }
+  Eigen::VectorXcd z(n);
+  for (long i = 0; i < n; ++i) z[i] = InverseOfJwMinus(w, pr.lambda[i]);
+  return SigmaMaxOf(pr.D + pr.C * z.asDiagonal() * pr.B);
+}
+
+// Upper bound of σ_max(G(jω)) over ω ∈ [a, b] from the first-order Taylor model at the centre c
+// with h = (b − a)/2: σ_max(F(c) + t F′(c)) is convex in t, so its maximum over |t| ≤ h is at an
+// end; the remainder is at most ½h² max‖F″‖ ≤ h² Σ ‖R_i‖/d_i³ with d_i the distance from λ_i to
+// the segment j[a, b]; `kappa` Σ ‖R_i‖/d_i allows for the rounding of this evaluation. Also
+// returns σ_max(F(c)).
+double IntervalBound(const PoleResidue& pr, double a, double b, double kappa, double* at_centre) {
+  using Cd = std::complex<double>;
+  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  const long n = pr.lambda.size();
+  // Distance terms and, for SISO, F and F′ in one pass.
+  double rem = 0.0, err = 0.0;
+  Cd f = pr.siso ? pr.d0 : Cd(0.0), f1 = 0.0;
+  Eigen::VectorXcd z, z2;
+  if (!pr.siso) z.resize(n), z2.resize(n);
+  for (long i = 0; i < n; ++i) {
+    const Cd l = pr.lambda[i];
+    const Cd zi = InverseOfJwMinus(c, l);
+    const Cd z2i = Cd(zi.imag() * 2.0 * zi.real(), -(zi.real() * zi.real() - zi.imag() * zi.imag()));  // −j z²: d/dω
+    if (pr.siso) {
+      f += pr.r[i] * zi;
+      f1 += pr.r[i] * z2i;
+    } else {
+      z[i] = zi;
+      z2[i] = z2i;
+    }
+    const double x = l.real(), ya = a - l.imag(), yb = b - l.imag();
+    const double d2 = (ya <= 0 && yb >= 0) ? x * x : x * x + std::min(ya * ya, yb * yb);
+    const double d = std::sqrt(d2);
+    rem += pr.rnorm[i] / (d2 * d);
+    err += pr.rnorm[i] / d;
+  }
+  if (pr.siso) {
+    *at_centre = std::sqrt(std::norm(f));
+    return std::sqrt(std::max(std::norm(f - h * f1), std::norm(f + h * f1))) + h * h * rem + kappa * err;
+  }
+  const Eigen::MatrixXcd F = pr.D + pr.C * z.asDiagonal() * pr.B;
+  const Eigen::MatrixXcd F1 = pr.C * z2.asDiagonal() * pr.B;
+  *at_centre = SigmaMaxOf(F);
+  return std::max(SigmaMaxOf(F - h * F1), SigmaMaxOf(F + h * F1)) + h * h * rem + kappa * err;
+}
 }  // namespace
 
 const char* ToString(HinfStatus s) {
@@ -84,6 +231,10 @@ std::string HinfOptions::Check() const {
     return "coarse_grid_points: expected a number >= 0, got " + std::to_string(coarse_grid_points);
   if (!(axis_tolerance >= 0 && axis_tolerance < 1e-3))
     return "axis_tolerance: expected a number in [0, 1e-3), got " + std::to_string(axis_tolerance);
+  if (!(max_eigenvector_condition >= 1))
+    return "max_eigenvector_condition: expected a number >= 1, got " + std::to_string(max_eigenvector_condition);
+  if (max_intervals < 1)
+    return "max_intervals: expected at least 1, got " + std::to_string(max_intervals);
   return "";
 }
 
@@ -91,11 +242,166 @@ double SigmaMax(const StateSpace& sys, double omega) {
   return SigmaMaxOf(FrequencyResponseEvaluator(sys).Evaluate(omega));
 }
 
+namespace {
+// The H∞ norm by the modal bound (HinfMethod::kModalBound). Lower bound: σ_max at the peak
+// frequencies of all modes, polished by golden section on the pole–residue form and then
+// evaluated from the state-space matrices (an attained value; the two evaluations must agree to
+// the rounding allowance). Upper bound: [0, Ω] is cut at the modal frequencies and bisected until
+// IntervalBound stays below (1 + tolerance)·γ_lb on every piece; beyond Ω ≥ 2 max|λ_i|,
+// σ_max ≤ σ_max(D) + 2 Σ‖R_i‖/Ω. A piece whose centre exceeds the bound holds a higher peak,
+// which raises γ_lb. Returns false with the reason in `why` when the Hamiltonian test must decide.
+bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& opt,
+               HinfResult* res, std::string* why) {
+  using Cd = std::complex<double>;
+  const long n = pr.lambda.size();
+  if (!(pr.condition <= opt.max_eigenvector_condition)) {
+    *why = "the eigenvector basis has condition number " + std::to_string(pr.condition);
+    return false;
+  }
+  // Rounding of the bound's own evaluation, relative to Σ‖R_i‖/d_i. The decomposition is
+  // backward stable (the pole–residue form is exact for a model within about ε·cond(V)·‖A‖ of
+  // the given one, the accuracy of any H∞ algorithm), so its forward error, which near a lightly
+  // damped peak grows like ‖A‖/|jω − λ_i| per term, enters only the consistency check of `attain`.
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double kappa = 16.0 * double(n + 1) * eps;
+  const double sigma_d = SigmaMaxOf(pr.D);
+  const double norm_a = sys.A.norm();
+  auto sigma = [&](double w) { return SigmaModal(pr, w); };
+  auto forward_error = [&](double w) {
+    double e = 0.0;
+    for (long i = 0; i < n; ++i) {
+      const double d = std::abs(Cd(0.0, w) - pr.lambda[i]);
+      e += pr.rnorm[i] / d * (1.0 + norm_a / d);
+    }
+    return kappa * pr.condition * e + 16.0 * eps * sigma_d;
+  };
+
+  // Lower bound from the modes' peak frequencies and ω = 0, polished near the best one.
+  double best = sigma(0.0), w_best = 0.0;
+  auto consider = [&](double w) {
+    if (!(w >= 0) || !std::isfinite(w)) return;
+    const double g = sigma(w);
+    if (g > best) best = g, w_best = w;
+  };
+  double lam_max = 0.0;
+  for (long i = 0; i < n; ++i) {
+    const Cd l = pr.lambda[i];
+    lam_max = std::max(lam_max, std::abs(l));
+    if (l.imag() < 0) continue;
+    const double wn = std::abs(l), z = -l.real() / wn;
+    consider(wn);
+    consider(l.imag());
+    if (z < 0.7) consider(wn * std::sqrt(1.0 - 2.0 * z * z));
+  }
+  if (w_best > 0) {
+    double zeta_near = 0.5, dist = kInf;
+    for (long i = 0; i < n; ++i) {
+      const double wn = std::abs(pr.lambda[i]);
+      if (!(wn > 0)) continue;
+      const double d = std::fabs(std::log(wn / w_best));
+      if (d < dist) dist = d, zeta_near = -pr.lambda[i].real() / wn;
+    }
+    const double rel = std::clamp(4.0 * zeta_near, 1e-6, 0.5);
+    auto [g, w] = GoldenMax(sigma, w_best / (1.0 + rel), w_best * (1.0 + rel));
+    if (g > best) best = g, w_best = w;
+  }
+  // lb: the largest attained value, from the state-space matrices (what SigmaMax returns) at a
+  // maximum of the pole–residue form; level: the larger of lb and the pole–residue values there,
+  // which the bound must not exceed by more than the tolerance.
+  double lb = sigma_d, w_peak = kInf, level = sigma_d;
+  std::optional<FrequencyResponseEvaluator> eval;  // built on first use (a Hessenberg reduction)
+  auto attain = [&](double w, double g_modal) {
+    if (!eval) eval.emplace(sys);
+    const double g = SigmaMaxOf(eval->Evaluate(w));
+    if (!std::isfinite(g) || std::fabs(g - g_modal) > forward_error(w)) {
+      *why = "the pole-residue form and the state-space response differ at " + std::to_string(w) +
+             " rad/s by more than their rounding";
+      return false;
+    }
+    if (g > lb) lb = g, w_peak = w;
+    level = std::max({level, g, g_modal});
+    return true;
+  };
+  if (!(best > sigma_d)) {
+    *why = "the response peaks at infinite frequency or is zero";
+    return false;
+  }
+  if (!attain(w_best, best)) return false;
+
+  // Upper bound.
+  double target = (1.0 + opt.tolerance) * level;
+  const double rsum = pr.rnorm.sum();
+  const double omega = std::max(2.0 * lam_max, 2.0 * rsum * (1.0 + kappa) / (target - sigma_d));
+  // Cuts at the modal frequencies and at ±1, 3, 9, ... times the decay rate around them: the
+  // Taylor remainder near a lightly damped pole needs pieces about as wide as |Re λ|, which
+  // bisection from the gaps between the modes would reach only after many levels.
+  std::vector<double> cuts = {0.0, omega};
+  for (long i = 0; i < n; ++i) {
+    const double w0 = pr.lambda[i].imag(), decay = std::fabs(pr.lambda[i].real());
+    if (!(w0 > 0 && w0 < omega)) continue;
+    cuts.push_back(w0);
+    for (double k = 1.0; k < 300.0 && k * decay < w0; k *= 3.0) {
+      cuts.push_back(w0 - k * decay);
+      if (w0 + k * decay < omega) cuts.push_back(w0 + k * decay);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<std::pair<double, double>> todo;
+  todo.reserve(64 + 4 * cuts.size());
+  for (size_t k = cuts.size() - 1; k > 0; --k) todo.emplace_back(cuts[k - 1], cuts[k]);
+  int count = 0;
+  while (!todo.empty()) {
+    if (++count > opt.max_intervals) {
+      *why = "the bound needed more than " + std::to_string(opt.max_intervals) + " intervals";
+      return false;
+    }
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    double at_centre = 0.0;
+    if (IntervalBound(pr, a, b, kappa, &at_centre) <= target) continue;
+    if (at_centre > target) {  // a higher peak inside [a, b]
+      auto [g, w] = GoldenMax(sigma, a, b);
+      if (at_centre > g) g = at_centre, w = 0.5 * (a + b);
+      const double before = level;
+      if (!attain(w, g)) return false;
+      if (!(level > before)) {
+        *why = "no attained value above the bound near " + std::to_string(w) + " rad/s";
+        return false;
+      }
+      target = (1.0 + opt.tolerance) * level;
+    }
+    if (b - a <= 1e-14 * b) {
+      *why = "no bound below the tolerance on an interval at " + std::to_string(a) + " rad/s";
+      return false;
+    }
+    const double m = (a > 0 && b > 2.0 * a) ? std::sqrt(a * b) : 0.5 * (a + b);
+    todo.emplace_back(m, b);
+    todo.emplace_back(a, m);
+  }
+  res->status = HinfStatus::kOk;
+  res->norm = lb;
+  res->peak_frequency = w_peak;
+  res->iterations = 0;
+  res->intervals = count;
+  res->certified_by = HinfMethod::kModalBound;
+  res->message = "converged (modal bound, " + std::to_string(count) + " intervals)";
+  return true;
+}
+}  // namespace
+
 HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
   sys.Validate("sys");
   if (std::string e = opt.Check(); !e.empty()) throw InputError("options." + e.substr(0, e.find(':')), e.substr(e.find(':') + 2));
   HinfResult res;
-  const Eigen::VectorXcd poles = Poles(sys);
+  PoleResidue pr;
+  std::string why_not_modal;
+  bool modal = false;
+  if (opt.method != HinfMethod::kHamiltonian && sys.states() > 0) {
+    modal = MakePoleResidue(sys, &pr);
+    if (!modal) why_not_modal = "the eigenvalue problem of A failed";
+  }
+  const Eigen::VectorXcd poles = modal ? pr.lambda : Poles(sys);
   for (long i = 0; i < poles.size(); ++i) {
     const double tol = opt.axis_tolerance * std::max(1.0, std::abs(poles[i]));
     if (std::fabs(poles[i].real()) <= tol) {
@@ -116,6 +422,8 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
       return res;
     }
   }
+
+  if (modal && ModalNorm(sys, pr, opt, &res, &why_not_modal)) return res;
 
   FrequencyResponseEvaluator eval(sys);
   auto sigma = [&](double w) { return SigmaMaxOf(eval.Evaluate(w)); };
@@ -246,6 +554,8 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
   res.norm = lb;
   res.peak_frequency = w_peak;
   if (res.message.empty()) res.message = "converged";
+  if (opt.method == HinfMethod::kModalBound && !why_not_modal.empty())
+    res.message += " (Hamiltonian test: " + why_not_modal + ")";
   return res;
 }
 

@@ -179,3 +179,84 @@ TEST(HinfNorm, TwoNearlyEqualPeaksSixDecadesApart) {
 
 }  // namespace
 }  // namespace ew::lti
+
+namespace ew::lti {
+namespace {
+
+// The modal bound (HinfMethod::kAuto) and the Hamiltonian test certify the same norms; the fast
+// path must be the one taken on these systems (all have simple, well-separated poles).
+TEST(HinfNorm, ModalBoundAgreesWithTheHamiltonianTest) {
+  HinfOptions hamiltonian;
+  hamiltonian.method = HinfMethod::kHamiltonian;
+  int modal = 0, count = 0;
+  double worst = 0;
+  for (const test_systems::SeededCase& c : test_systems::SeededRandomSystems()) {
+    const HinfResult a = HinfNorm(c.sys), h = HinfNorm(c.sys, hamiltonian);
+    ASSERT_EQ(a.status, HinfStatus::kOk) << a.message;
+    ASSERT_EQ(h.status, HinfStatus::kOk) << h.message;
+    EXPECT_EQ(h.certified_by, HinfMethod::kHamiltonian);
+    EXPECT_EQ(h.intervals, 0);
+    EXPECT_NEAR(a.norm / h.norm, 1.0, 1e-10) << "n=" << c.n << " variant=" << c.variant;
+    worst = std::max(worst, std::fabs(a.norm / h.norm - 1.0));
+    if (a.certified_by == HinfMethod::kModalBound) {
+      ++modal;
+      EXPECT_EQ(a.iterations, 0);
+      EXPECT_GT(a.intervals, 0);
+    }
+    ++count;
+  }
+  EXPECT_EQ(count, 55);
+  EXPECT_EQ(modal, 55);
+  std::printf("55 systems: modal bound certified %d, worst |modal/hamiltonian - 1| = %.2e\n", modal, worst);
+}
+
+TEST(HinfNorm, IllConditionedEigenvectorsFallBackToTheHamiltonianTest) {
+  // Nearly defective: the two eigenvectors are almost parallel (cond(V) about 1e12).
+  StateSpace s{(Eigen::MatrixXd(2, 2) << -1.0, 1e6, 0.0, -1.000001).finished(),
+               (Eigen::MatrixXd(2, 1) << 0, 1).finished(), (Eigen::MatrixXd(1, 2) << 1, 0).finished(),
+               Eigen::MatrixXd::Zero(1, 1)};
+  HinfOptions o;
+  o.method = HinfMethod::kModalBound;
+  const HinfResult h = HinfNorm(s, o);
+  ASSERT_EQ(h.status, HinfStatus::kOk) << h.message;
+  EXPECT_EQ(h.certified_by, HinfMethod::kHamiltonian);
+  EXPECT_NE(h.message.find("(Hamiltonian test: the eigenvector basis has condition number"), std::string::npos)
+      << h.message;
+  // G = 1e6/((s + 1)(s + 1.000001)) peaks at ω = 0.
+  EXPECT_NEAR(h.norm / (1e6 / 1.000001), 1.0, 1e-12);
+}
+
+TEST(HinfNorm, ModalBoundWithFeedthroughCertifiesTheTail) {
+  // G = 1 + 0.01/(s² + 0.01 s + 1): |G(j1)| = |1 − j| = √2, |G(j∞)| = 1; the modal bound covers
+  // [Ω, ∞) with σ_max(D) + 2 Σ‖R_i‖/Ω.
+  StateSpace s{(Eigen::MatrixXd(2, 2) << 0, 1, -1, -0.01).finished(), (Eigen::MatrixXd(2, 1) << 0, 1).finished(),
+               (Eigen::MatrixXd(1, 2) << 0.01, 0).finished(), Eigen::MatrixXd::Constant(1, 1, 1.0)};
+  const HinfResult h = HinfNorm(s);
+  ASSERT_EQ(h.status, HinfStatus::kOk) << h.message;
+  EXPECT_EQ(h.certified_by, HinfMethod::kModalBound);
+  EXPECT_NEAR(h.norm / ReferenceNorm(s), 1.0, 1e-9);
+  EXPECT_GT(h.norm, std::sqrt(2.0) * (1 - 1e-3));
+}
+
+TEST(HinfNorm, ModalBoundIntervalBudgetFallsBack) {
+  const std::vector<test_systems::SeededCase> cases = test_systems::SeededRandomSystems();
+  const test_systems::SeededCase& c = cases.back();
+  HinfOptions o;
+  o.method = HinfMethod::kModalBound;
+  o.max_intervals = 3;
+  const HinfResult h = HinfNorm(c.sys, o);
+  ASSERT_EQ(h.status, HinfStatus::kOk) << h.message;
+  EXPECT_EQ(h.certified_by, HinfMethod::kHamiltonian);
+  EXPECT_NE(h.message.find("more than 3 intervals"), std::string::npos) << h.message;
+  EXPECT_NEAR(h.norm / HinfNorm(c.sys).norm, 1.0, 1e-10);
+  o.max_intervals = 0;
+  try {
+    HinfNorm(c.sys, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "options.max_intervals");
+  }
+}
+
+}  // namespace
+}  // namespace ew::lti
