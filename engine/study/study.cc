@@ -105,6 +105,7 @@ const std::vector<StudyType>& StudyTypes() {
     t.push_back(OptimizationStudyType());
     t.push_back(LoopAnalysisStudyType());
     t.push_back(PdssStudyType());
+    t.push_back(CsoStudyType());
     return t;
   }();
   return types;

@@ -1,0 +1,461 @@
+// Study "cso": controller-structure optimization of thesis A chapter 5 on a parametric structure
+// (the 2-mass showcase of §2-6): the columns of Table 5-1 with the settings of Table 5-2.
+//
+// Methods (quantities prefixed with the method's name, engine/cso/cso_problem.h):
+//   true_           true model, p fixed at true_model.p (Table 5-1 "True model")
+//   true_free_      true model, p optimized too (the a-priori optimum m_opt of eq. (2-15))
+//   pdss_           PDSS model, all variables, multi-start (Table 5-1 "PDSS model")
+//   integrated_     PDSS model, integrated optimization with Table 5-2's settings (§5-2)
+//   nested_half_    PDSS model, nested optimization, λ = 0.5 (§5-3)
+//   nested_golden_  PDSS model, nested optimization, λ = (√5 − 1)/2 (eq. (5-4))
+//
+// Settings (docs/schema.md): parameter, input, output, bounds {p-name, Kp, omega_c, omega_b}
+// as [lower, upper], start {p-name, Kp, omega_c, omega_b}, alpha, weight {A, M}, pdss {samples,
+// order, ordering, scaling, underdetermined}, true_model {p, starts, omega_b0, max_iterations},
+// pdss_model {starts, omega_b0, max_iterations}, integrated {starts, omega_b0, max_iterations},
+// nested {omega_b0, step0, delta, max_iterations, max_line_iterations}, exchange {w_min, w_max,
+// initial_frequencies, max_exchange_rounds, hinf_tolerance}, solver, seed, methods.
+#include <algorithm>
+#include <cmath>
+
+#include "cso/cso_problem.h"
+#include "cso/plant_family.h"
+#include "lti/frequency_response.h"
+#include "lti/loop.h"
+#include "lti/tunable.h"
+#include "pdss/sampling.h"
+#include "study/registry.h"
+
+namespace ew {
+
+namespace {
+
+const std::vector<std::string> kMethods = {"true",       "true_free",   "pdss",
+                                           "integrated", "nested_half", "nested_golden"};
+
+struct Method {
+  std::string name;
+  bool pdss = false;    // plant family
+  bool nested = false;
+  cso::CsoOptions options;
+};
+
+struct CsoSettings {
+  std::string parameter = "m";
+  long input = 0, output = 0;
+  cso::PdssFamilyOptions pdss;
+  std::vector<Method> methods;
+};
+
+cso::Interval ReadInterval(const io::JsonReader& r) {
+  const Eigen::VectorXd v = r.Vector(2);
+  if (!(v[1] > v[0])) r.Fail("[lower, upper] with lower < upper");
+  return {v[0], v[1]};
+}
+
+// Throws the engine's option error at the JSON path of the settings that hold it.
+void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::string& method) {
+  if (auto bad = o.Validate())
+    throw InputError(s.path() + "." + bad->field, bad->message + " (method " + method + ")");
+}
+
+CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
+  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+    throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
+                     "model type \"" + p.model.type + "\"");
+  const io::StructuralModel& model = *p.model.structure;
+  s.RejectUnknownKeys({"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
+                       "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
+                       "seed", "methods"});
+  CsoSettings w;
+  if (auto v = s.Optional("parameter")) {
+    w.parameter = v->String();
+    if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
+      v->FailMessage("expected " + why);
+  } else if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty()) {
+    s.Required("parameter");  // the default "m" does not fit: ask for it
+  }
+  if (auto v = s.Optional("input")) w.input = (long)v->IntegerInRange(0, io::StructuralInputs(model) - 1);
+  if (auto v = s.Optional("output")) w.output = (long)v->IntegerInRange(0, io::StructuralOutputs(model) - 1);
+
+  cso::CsoOptions base;
+  if (auto b = s.Optional("bounds")) {
+    b->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
+    if (auto v = b->Optional(w.parameter)) base.p = ReadInterval(*v);
+    if (auto v = b->Optional("Kp")) base.kp = ReadInterval(*v);
+    if (auto v = b->Optional("omega_c")) base.omega_c = ReadInterval(*v);
+    if (auto v = b->Optional("omega_b")) base.omega_b = ReadInterval(*v);
+  }
+  if (auto st = s.Optional("start")) {
+    st->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
+    if (auto v = st->Optional(w.parameter)) base.start.p = v->Number();
+    if (auto v = st->Optional("Kp")) base.start.kp = v->PositiveNumber();
+    if (auto v = st->Optional("omega_c")) base.start.omega_c = v->PositiveNumber();
+    if (auto v = st->Optional("omega_b")) base.start.omega_b = v->PositiveNumber();
+  }
+  if (auto v = s.Optional("alpha")) base.alpha = v->NonNegativeNumber();
+  if (auto wt = s.Optional("weight")) {
+    wt->RejectUnknownKeys({"A", "M"});
+    if (auto v = wt->Optional("A")) base.A = v->PositiveNumber();
+    if (auto v = wt->Optional("M")) base.M = v->PositiveNumber();
+  }
+  if (auto ex = s.Optional("exchange")) {
+    ex->RejectUnknownKeys({"w_min", "w_max", "initial_frequencies", "max_exchange_rounds", "hinf_tolerance"});
+    if (auto v = ex->Optional("w_min")) base.w_min = v->PositiveNumber();
+    if (auto v = ex->Optional("w_max")) base.w_max = v->PositiveNumber();
+    if (auto v = ex->Optional("initial_frequencies")) base.initial_frequencies = (int)v->IntegerInRange(2, 10000);
+    if (auto v = ex->Optional("max_exchange_rounds")) base.max_exchange_rounds = (int)v->IntegerInRange(1, 1000);
+    if (auto v = ex->Optional("hinf_tolerance")) base.hinf_tolerance = v->PositiveNumber();
+  }
+  if (auto v = s.Optional("solver")) {
+    base.solver = v->String();
+    std::vector<std::string> names = {"auto"};
+    for (const auto& b : optim::AllSolvers()) names.push_back(b->name());
+    if (std::find(names.begin(), names.end(), base.solver) == names.end()) {
+      std::string l;
+      for (const auto& n : names) l += (l.empty() ? "\"" : ", \"") + n + "\"";
+      v->Fail("one of " + l);
+    }
+  }
+  if (auto v = s.Optional("seed")) base.seed = (std::uint64_t)v->IntegerInRange(0, 1LL << 53);
+  CheckOptions(s, base, "all");
+
+  // PDSS model of the structure (thesis A chapter 4; the `pdss` study's fit).
+  w.pdss.samples = {0.35, 0.7, 1.05, 1.4};
+  w.pdss.local.scaling = pdss::ModeScaling::kFirstEntry;
+  w.pdss.fit.underdetermined = pdss::Underdetermined::kBasic;
+  w.pdss.threads = 1;
+  if (auto q = s.Optional("pdss")) {
+    q->RejectUnknownKeys({"samples", "order", "ordering", "scaling", "underdetermined"});
+    if (auto v = q->Optional("samples")) {
+      const Eigen::VectorXd x = v->Vector();
+      if (x.size() < 2) v->Fail("at least 2 sample values");
+      for (long k = 0; k < x.size(); ++k) {
+        if (k > 0 && !(x[k] > x[k - 1])) v->At(k).Fail("a value larger than the previous one");
+        pdss::CheckParameterPoint(model, {w.parameter}, Eigen::VectorXd::Constant(1, x[k]),
+                                  v->path() + "[" + std::to_string(k) + "]");
+      }
+      w.pdss.samples.assign(x.data(), x.data() + x.size());
+    }
+    if (auto v = q->Optional("order")) w.pdss.order = (int)v->IntegerInRange(0, 8);
+    if (auto v = q->Optional("ordering"))
+      w.pdss.local.order = v->OneOf({"frequency", "shape"}) == std::string("shape")
+                               ? pdss::ModeOrder::kShape : pdss::ModeOrder::kFrequency;
+    if (auto v = q->Optional("scaling"))
+      w.pdss.local.scaling = v->OneOf({"mass", "first_entry"}) == std::string("mass")
+                                 ? pdss::ModeScaling::kMass : pdss::ModeScaling::kFirstEntry;
+    if (auto v = q->Optional("underdetermined")) {
+      const std::string u = v->OneOf({"minimum_norm", "minimum_norm_scaled", "basic"});
+      w.pdss.fit.underdetermined = u == "basic" ? pdss::Underdetermined::kBasic
+                                   : u == "minimum_norm" ? pdss::Underdetermined::kMinimumNorm
+                                                         : pdss::Underdetermined::kMinimumNormScaled;
+    }
+  }
+
+  std::vector<std::string> selected = kMethods;
+  if (auto v = s.Optional("methods")) {
+    selected.clear();
+    for (size_t k = 0; k < v->ArraySize(); ++k) {
+      const std::string m = v->At(k).OneOf({"true", "true_free", "pdss", "integrated", "nested_half",
+                                            "nested_golden"});
+      if (std::find(selected.begin(), selected.end(), m) != selected.end())
+        v->At(k).Fail("a method not listed before");
+      selected.push_back(m);
+    }
+    if (selected.empty()) v->Fail("at least one method");
+  }
+  // Per-method blocks (Table 5-2 defaults).
+  auto block = [&](const char* key, cso::CsoOptions o, bool with_p, bool nested) {
+    if (auto b = s.Optional(key)) {
+      std::vector<std::string> keys = {"starts", "omega_b0", "max_iterations"};
+      if (with_p) keys.push_back(w.parameter);
+      if (nested) {
+        keys = {"omega_b0", "step0", "delta", "max_iterations", "max_line_iterations"};
+      }
+      b->RejectUnknownKeys(keys);
+      if (with_p)
+        if (auto v = b->Optional(w.parameter)) o.start.p = v->Number();
+      if (auto v = b->Optional("starts")) o.starts = (int)v->IntegerInRange(1, 10000);
+      if (auto v = b->Optional("omega_b0")) o.start.omega_b = v->PositiveNumber();
+      if (auto v = b->Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
+      if (nested) {
+        if (auto v = b->Optional("step0")) o.step0 = v->PositiveNumber();
+        if (auto v = b->Optional("delta")) o.delta = v->PositiveNumber();
+        if (auto v = b->Optional("max_line_iterations")) o.max_line_iterations = (int)v->IntegerInRange(1, 100000);
+      }
+      CheckOptions(*b, o, key);
+    }
+    return o;
+  };
+  cso::CsoOptions t = base;
+  t.starts = 15;
+  t.start.omega_b = 4.1;
+  t.max_iterations = 1000;
+  t.start.p = 0.8944;
+  const cso::CsoOptions true_o = block("true_model", t, true, false);
+  cso::CsoOptions q = base;
+  q.starts = 15;
+  q.start.omega_b = 4.2;
+  q.max_iterations = 1000;
+  const cso::CsoOptions pdss_o = block("pdss_model", q, false, false);
+  cso::CsoOptions i = base;
+  i.starts = 1;
+  i.max_iterations = 100;
+  const cso::CsoOptions int_o = block("integrated", i, false, false);
+  cso::CsoOptions n = base;
+  n.max_iterations = 100;
+  const cso::CsoOptions nest_o = block("nested", n, false, true);
+  for (const auto& m : selected) {
+    Method x;
+    x.name = m;
+    if (m == "true") {
+      x.options = true_o;
+      x.options.optimize_p = false;
+    } else if (m == "true_free") {
+      x.options = true_o;
+      x.options.start.p = base.start.p;
+    } else if (m == "pdss") {
+      x.pdss = true;
+      x.options = pdss_o;
+    } else if (m == "integrated") {
+      x.pdss = true;
+      x.options = int_o;
+    } else {
+      x.pdss = true;
+      x.nested = true;
+      x.options = nest_o;
+      x.options.lambda = m == "nested_half" ? 0.5 : cso::kGoldenLambda;
+    }
+    CheckOptions(s, x.options, m);
+    w.methods.push_back(std::move(x));
+  }
+  return w;
+}
+
+// |Wp S(jω)| and the Bode data of L at a design, on a log grid.
+struct Curves {
+  std::vector<double> w, wps, inv_wp, l_mag_db, l_phase_deg;
+};
+
+Curves CurvesAt(const cso::PlantFamily& f, const cso::DesignPoint& d, const cso::CsoOptions& o) {
+  Curves c;
+  const lti::LeadRollOffController C(d.kp, d.omega_c);
+  const lti::PerformanceWeight W(d.omega_b, o.A, o.M);
+  const lti::StateSpace G = f.plant(d.p);
+  const lti::OneDofLoop lp = lti::MakeOneDofLoop(G, C.ToStateSpace());
+  c.w = lti::AdaptiveFrequencyGrid(lp.L, 0.1, 1000.0, 400);
+  const lti::FrequencyResponseEvaluator ev(G);
+  for (double w : c.w) {
+    const std::complex<double> g = ev.Evaluate(w)(0, 0), l = g * C.Response(w);
+    const std::complex<double> s = 1.0 / (1.0 + l);
+    c.wps.push_back(std::abs(W.Response(w) * s));
+    c.inv_wp.push_back(1.0 / std::abs(W.Response(w)));
+    c.l_mag_db.push_back(20.0 * std::log10(std::abs(l)));
+  }
+  c.l_phase_deg = lti::Bode(lp.L, 0, 0, c.w).phase_deg;
+  return c;
+}
+
+StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
+  const io::JsonReader sr(spec.settings, spec.path + ".settings");
+  const CsoSettings w = ReadSettings(p, sr);
+  const io::StructuralModel& model = *p.model.structure;
+  StudyResult r;
+  control.Report(0.0, "plant families");
+  const cso::PlantFamily truth = cso::TrueModelFamily(model, w.parameter, w.output, w.input);
+  cso::PlantFamily pdss_family;
+  bool need_pdss = false;
+  for (const auto& m : w.methods) need_pdss |= m.pdss;
+  if (need_pdss) {
+    try {
+      std::shared_ptr<const pdss::PdssModel> fitted;
+      pdss_family = cso::PdssModelFamily(model, w.parameter, w.pdss, w.output, w.input, &fitted);
+      r.log.push_back(pdss_family.name + " from " + std::to_string(w.pdss.samples.size()) +
+                      " samples, r2 = " + optim::FormatNumber(fitted->residual_norm) +
+                      (fitted->warning.empty() ? "" : "; " + fitted->warning));
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      r.status = StudyStatus::kError;
+      r.message = e.what();
+      return r;
+    }
+  }
+
+  struct Done {
+    const Method* method;
+    const cso::PlantFamily* family;
+    cso::CsoResult result;
+    cso::CsoCheck on_truth;
+  };
+  std::vector<Done> done;
+  int it_offset = 0;
+  std::string failures;
+  for (size_t k = 0; k < w.methods.size(); ++k) {
+    const Method& m = w.methods[k];
+    control.Report(double(k) / w.methods.size(), m.name);
+    cso::CsoOptions o = m.options;
+    o.progress = [&control, &it_offset](const optim::Progress& pr) {
+      control.ReportIteration(it_offset + pr.iteration, pr.cost, pr.infeasibility);
+      return !control.Cancelled();
+    };
+    const cso::PlantFamily& fam = m.pdss ? pdss_family : truth;
+    cso::CsoResult res = m.nested ? cso::OptimizeNested(fam, o) : cso::OptimizeIntegrated(fam, o);
+    it_offset += res.iterations;
+    r.log.push_back(m.name + ": " + res.BriefReport());
+    if (res.status == cso::CsoStatus::kCancelled) {
+      r.status = StudyStatus::kCancelled;
+      r.message = "cancelled in method " + m.name;
+      return r;
+    }
+    if (res.status == cso::CsoStatus::kInvalidInput) throw InputError(spec.path + ".settings", res.message);
+    const bool usable = res.check.feasible() &&
+                        (res.status == cso::CsoStatus::kOk || res.status == cso::CsoStatus::kNotConverged);
+    if (!usable) {
+      failures += (failures.empty() ? "" : "; ") + m.name + ": " + cso::ToString(res.status) + " (" +
+                  res.message + ")";
+      continue;
+    }
+    const std::string pre = m.name + "_";
+    r.Set(pre + "m_opt", res.x.p);
+    r.Set(pre + "wb_opt", res.x.omega_b);
+    r.Set(pre + "wc_opt", res.x.omega_c);
+    r.Set(pre + "Kp_opt", res.x.kp);
+    // PM and GM as Table 5-1 reports them: of the controller on the true structure at the
+    // optimum (for the true-model methods that is the optimization model itself; for the PDSS
+    // methods see docs/validation_notes/two_mass.md), and on the optimization model.
+    const cso::CsoCheck on_truth = m.pdss ? cso::CheckDesign(truth, res.x, o.A, o.M) : res.check;
+    r.Set(pre + "pm_deg", on_truth.pm_deg);
+    r.Set(pre + "gm_db", on_truth.gm_db);
+    r.Set(pre + "hinf_ok", res.check.feasible() && res.check.spectral_abscissa < 0 ? 1.0 : 0.0);
+    r.Set(pre + "iterations", res.iterations);
+    r.Set(pre + "evaluations", res.evaluations);
+    r.Set(pre + "hinf_norm", res.check.hinf_norm);
+    r.Set(pre + "hinf_margin", res.check.margin);
+    r.Set(pre + "exchange_rounds", res.exchange_rounds);
+    if (m.pdss) {
+      r.Set(pre + "pm_deg_model", res.check.pm_deg);
+      r.Set(pre + "gm_db_model", res.check.gm_db);
+      r.Set(pre + "hinf_norm_true_model", on_truth.hinf_norm);
+    }
+    if (m.nested) r.Set(pre + "line_iterations", res.line_iterations);
+    done.push_back({&m, &fam, std::move(res), on_truth});
+  }
+  if (!failures.empty()) {
+    r.status = StudyStatus::kError;
+    r.message = failures;
+  }
+
+  // Table 5-1 layout: one column per method.
+  Table t;
+  t.columns = {"quantity"};
+  for (const auto& d : done) t.columns.push_back(d.method->name);
+  auto row = [&](const std::string& label, auto get) {
+    std::vector<io::Json> cells = {label};
+    for (const auto& d : done) cells.push_back(get(d));
+    t.rows.push_back(std::move(cells));
+  };
+  using D = const Done&;
+  row("model", [](D d) { return io::Json(d.family->name); });
+  row(w.parameter + "*", [](D d) { return io::Json(d.result.x.p); });
+  row("omega_b* [rad/s]", [](D d) { return io::Json(d.result.x.omega_b); });
+  row("omega_c* [rad/s]", [](D d) { return io::Json(d.result.x.omega_c); });
+  row("Kp*", [](D d) { return io::Json(d.result.x.kp); });
+  row("iterations", [](D d) { return io::Json(d.result.iterations); });
+  row("line-search steps", [](D d) {
+    return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
+  });
+  row("PM [deg] (true structure)", [](D d) { return io::Json(d.on_truth.pm_deg); });
+  row("GM [dB] (true structure)", [](D d) { return io::Json(d.on_truth.gm_db); });
+  row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
+  row("||Wp S||inf (true structure)", [](D d) { return io::Json(d.on_truth.hinf_norm); });
+  row("solver", [](D d) { return io::Json(d.result.solver); });
+  r.tables.emplace_back("table_5_1", std::move(t));
+
+  if (!done.empty()) {
+    // |Wp S| of every optimum against the bound 1 (thesis A figure 5-7, right).
+    Figure fig;
+    fig.name = "sensitivity";
+    fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
+    Panel pn;
+    pn.x_label = "frequency [rad/s]";
+    pn.y_label = "|Wp S|";
+    pn.x_scale = AxisScale::kLog10;
+    pn.y_scale = AxisScale::kLog10;
+    std::vector<Curves> curves;
+    for (const auto& d : done) {
+      curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
+      pn.series.push_back({d.method->name, curves.back().w, curves.back().wps});
+    }
+    Series one{"bound 1", {curves[0].w.front(), curves[0].w.back()}, {1.0, 1.0}};
+    one.style = LineStyle::kDashed;
+    pn.series.push_back(one);
+    fig.panels.push_back(std::move(pn));
+    r.figures.push_back(std::move(fig));
+
+    // Bode of L = CG at the first optimum with its headline crossovers.
+    const Curves& c = curves[0];
+    Figure bode;
+    bode.name = "open_loop";
+    bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
+    Panel mag;
+    mag.y_label = "|L| [dB]";
+    mag.y_unit = AxisUnit::kDecibel;
+    mag.x_scale = AxisScale::kLog10;
+    mag.legend = false;
+    mag.series.push_back({"|L|", c.w, c.l_mag_db});
+    Panel ph = mag;
+    ph.series = {{"arg L", c.w, c.l_phase_deg}};
+    ph.y_label = "arg L [deg]";
+    ph.y_unit = AxisUnit::kDegree;
+    ph.x_label = "frequency [rad/s]";
+    bode.panels = {std::move(mag), std::move(ph)};
+    r.figures.push_back(std::move(bode));
+  }
+  // Nested line-search histories (thesis A figures 5-5, 5-6).
+  Figure ls;
+  ls.name = "line_search";
+  ls.title = "Nested optimization: bandwidth omega_b(k) of the line search";
+  Panel lp;
+  lp.x_label = "line-search step k";
+  lp.y_label = "omega_b [rad/s]";
+  for (const auto& d : done) {
+    if (!d.method->nested) continue;
+    Series s{d.method->name, {}, {}, SeriesKind::kLineMarkers};
+    Series f{d.method->name + " feasible", {}, {}, SeriesKind::kMarkers};
+    for (const auto& h : d.result.history) {
+      s.x.push_back(h.k);
+      s.y.push_back(h.omega_b);
+      if (h.feasible) {
+        f.x.push_back(h.k);
+        f.y.push_back(h.omega_b);
+      }
+    }
+    f.marker = MarkerShape::kSquare;
+    lp.series.push_back(std::move(s));
+    lp.series.push_back(std::move(f));
+  }
+  if (!lp.series.empty()) {
+    ls.panels.push_back(std::move(lp));
+    r.figures.push_back(std::move(ls));
+  }
+  return r;
+}
+
+}  // namespace
+
+StudyType CsoStudyType() {
+  StudyType t;
+  t.type = "cso";
+  t.description = "Controller-structure optimization (thesis A chapter 5): true and PDSS model, "
+                  "integrated and nested (dichotomous, golden) methods, Table 5-1";
+  t.figures = {"sensitivity", "open_loop", "line_search"};
+  t.settings_keys = {"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
+                     "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
+                     "seed", "methods"};
+  t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
+  t.run = Run;
+  return t;
+}
+
+}  // namespace ew
