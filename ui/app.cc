@@ -9,6 +9,7 @@
 
 #include "core/input_error.h"
 #include "core/versions.h"
+#include "cso_view.h"
 #include "platform.h"
 
 namespace ew::ui {
@@ -672,6 +673,10 @@ void App::ResultsView() {
   ImGui::Text("%s (%s): %s", r->study_name.c_str(), r->study_type.c_str(), ToString(r->status));
   if (!r->message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r->message.c_str());
   if (ImGui::BeginTabBar("##result_tabs")) {
+    if (r->study_type == "cso" && ImGui::BeginTabItem("CSO summary")) {
+      DrawCsoSummary(*r);
+      ImGui::EndTabItem();
+    }
     if (ImGui::BeginTabItem("Quantities")) {
       if (ImGui::BeginTable("q", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
         for (const auto& [k, v] : r->quantities) {
