@@ -409,6 +409,7 @@ Exchange SolveWithExchange(Runner& run, const Layout& l, const DesignPoint& star
   // Seed the set with the exact peak of the start (when the start loop is stable).
   if (const Exact e0 = ExactNorm(run.family, start, o.A, o.M); e0.stable) AddFrequency(omega, e0.peak);
   double previous = kInf;
+  int unstable_restarts = 0;
   for (int round = 0; round < o.max_exchange_rounds; ++round) {
     Nlp nlp = BuildNlp(run.family, o, l, d, omega);
     const optim::Result r = run.solver->Solve(nlp.problem, Encode(l, d, t), run.SolveOpts());
@@ -437,9 +438,11 @@ Exchange SolveWithExchange(Runner& run, const Layout& l, const DesignPoint& star
       ex.message = "the plant could not be evaluated at " + run.family.parameter + " = " + Num(d.p);
       return ex;
     }
+    if (ex.exact.stable) unstable_restarts = 0;
     const std::string what = r.solver + ": " + optim::ToString(r.status);
     if (!ex.exact.stable) {
-      if (r.status == optim::SolveStatus::kIterationLimit) continue;
+      // Restart from an unstable iterate after an iteration limit, a few times in a row.
+      if (r.status == optim::SolveStatus::kIterationLimit && ++unstable_restarts <= 3) continue;
       ex.status = CsoStatus::kInfeasible;
       ex.message = what + "; the closed loop of the solution is unstable";
       return ex;
@@ -722,7 +725,8 @@ CsoResult OptimizeIntegrated(const PlantFamily& family, const CsoOptions& o) {
     }
   }
   if (!have) {
-    out.status = last_status == CsoStatus::kOk ? CsoStatus::kInfeasible : last_status;
+    // A local method cannot prove infeasibility: "infeasible" is "no feasible design found".
+    out.status = last_status == CsoStatus::kSolverError ? last_status : CsoStatus::kInfeasible;
     out.message = "no feasible design from " + std::to_string(out.starts) + " start(s) with " +
                   family.name + " (bounds.omega_b = [" + Num(o.omega_b.lower) + ", " +
                   Num(o.omega_b.upper) + "]): " + last_message;
@@ -797,8 +801,10 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
         out.history.push_back(step);
         out.line_iterations = k + 1;
         out.status = CsoStatus::kInfeasible;
-        out.message = "the start bandwidth start.omega_b = " + Num(wb) +
-                      " is infeasible: min ‖Wp S‖∞ = " + Num(step.hinf_norm) + " (" + ex.message + ")";
+        out.message = "the start bandwidth start.omega_b = " + Num(wb) + " is infeasible: " +
+                      (std::isfinite(step.hinf_norm) ? "min ||Wp S||inf = " + Num(step.hinf_norm)
+                                                     : std::string("no stabilizing design found")) +
+                      " (" + ex.message + ")";
         Finish(family, o, out, t0);
         return out;
       }
