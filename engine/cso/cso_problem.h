@@ -105,9 +105,11 @@ struct CsoOptions {
   double delta = 0.1;           // stop when the step is below δ, rad/s
   int max_line_iterations = 100;
 
-  /// Reported once per NLP iteration (cumulative iteration count over all solves of a method);
-  /// return false to cancel. For the nested method also once per line-search step, with cost =
-  /// ω̄b/ωb(k) and infeasibility = max(0, ‖Wp S‖∞ − 1).
+  /// Reported once per NLP iteration (cumulative iteration count over all solves of a method;
+  /// cost: the backend's, i.e. eq. (2-4) relative to its value at the solve's start point, or the
+  /// bound t on |Wp S|² of the nested inner problem); return false to cancel. For the nested
+  /// method also once per line-search step, with cost = ω̄b/ωb(k) and infeasibility =
+  /// max(0, ‖Wp S‖∞ − 1).
   optim::ProgressCallback progress;
 
   /// Empty when valid, otherwise the first invalid option.

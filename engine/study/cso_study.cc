@@ -54,9 +54,16 @@ cso::Interval ReadInterval(const io::JsonReader& r) {
 }
 
 // Throws the engine's option error at the JSON path of the settings that hold it.
-void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::string& method) {
-  if (auto bad = o.Validate())
-    throw InputError(s.path() + "." + bad->field, bad->message + " (method " + method + ")");
+// In a per-method block (`true_model`, `nested`, ...) the start bandwidth is `omega_b0` and the
+// start parameter value is the parameter's name.
+void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::string& method,
+                  bool block = false, const std::string& parameter = "") {
+  if (auto bad = o.Validate()) {
+    std::string field = bad->field;
+    if (block && field == "start.omega_b") field = "omega_b0";
+    if (block && field == "start.p") field = parameter;
+    throw InputError(s.path() + "." + field, bad->message + " (method " + method + ")");
+  }
 }
 
 CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
@@ -183,7 +190,7 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
         if (auto v = b->Optional("delta")) o.delta = v->PositiveNumber();
         if (auto v = b->Optional("max_line_iterations")) o.max_line_iterations = (int)v->IntegerInRange(1, 100000);
       }
-      CheckOptions(*b, o, key);
+      CheckOptions(*b, o, key, true, w.parameter);
     }
     return o;
   };

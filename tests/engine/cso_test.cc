@@ -321,6 +321,18 @@ TEST(CsoInput, StudySettingsNameTheJsonPath) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("settings.bounds.omega_b"), std::string::npos) << e.what();
   }
+  doc = io::Json::parse(io::ReadTextFile(kTwoMass));
+  for (auto& s : doc["studies"])
+    if (s["type"] == "cso") s["settings"]["nested"]["delta"] = 10;  // above step0 = 5
+  try {
+    io::ParseProject(doc.dump(), "two_mass.json");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("settings.nested.delta: expected a positive number below "
+                                         "step0 = 5, got 10"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
