@@ -46,6 +46,9 @@ int main() {
       ew::bench::Case(name, [&] { r = cso::OptimizeIntegrated(*family, o); }, 7, 20.0);
       std::printf("  %s\n", r.BriefReport().c_str());
     }
+    // The nested line searches make 80–130 NLP solves; with Ipopt each solve pays its MUMPS
+    // set-up (10–30 s per run natively), so only the SLSQP backend is timed for them.
+    if (solver == "Ipopt") continue;
     for (const double lambda : {0.5, cso::kGoldenLambda}) {
       cso::CsoOptions n = o;
       n.lambda = lambda;
