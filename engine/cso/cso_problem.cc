@@ -204,7 +204,10 @@ Exact ExactNorm(const PlantFamily& family, const DesignPoint& d, double A, doubl
     const lti::StateSpace wps = lti::Series(lp.S, W.ToStateSpace());
     const lti::HinfResult h = lti::HinfNorm(wps);
     if (h.status != lti::HinfStatus::kOk) {
-      e.stable = false;
+      // A pole on the axis, or a norm that did not converge (only a lower bound): feasibility
+      // cannot be certified, so the point counts as not admissible.
+      e.stable = h.status != lti::HinfStatus::kNotConverged ? false : e.stable;
+      e.norm = kInf;
       return e;
     }
     e.norm = h.norm;

@@ -3,7 +3,7 @@
 //
 // Methods (quantities prefixed with the method's name, engine/cso/cso_problem.h):
 //   true_           true model, p fixed at true_model.p (Table 5-1 "True model")
-//   true_free_      true model, p optimized too (the a-priori optimum m_opt of eq. (2-15))
+//   true_free_      true model, p optimized too, integrated settings (m_opt of eq. (2-15))
 //   pdss_           PDSS model, all variables, multi-start (Table 5-1 "PDSS model")
 //   integrated_     PDSS model, integrated optimization with Table 5-2's settings (§5-2)
 //   nested_half_    PDSS model, nested optimization, λ = 0.5 (§5-3)
@@ -86,6 +86,9 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (auto v = s.Optional("output")) w.output = (long)v->IntegerInRange(0, io::StructuralOutputs(model) - 1);
 
   cso::CsoOptions base;
+  // The study's backend by default: NLopt SLSQP, the browser's backend, natively too (the same
+  // optima as Ipopt, about 30 times faster on this small problem; docs/validation_notes).
+  base.solver = "NLopt SLSQP";
   if (auto b = s.Optional("bounds")) {
     b->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
     if (auto v = b->Optional(w.parameter)) base.p = ReadInterval(*v);
@@ -218,9 +221,8 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
     if (m == "true") {
       x.options = true_o;
       x.options.optimize_p = false;
-    } else if (m == "true_free") {
-      x.options = true_o;
-      x.options.start.p = base.start.p;
+    } else if (m == "true_free") {  // the integrated method (§5-2) on the true model
+      x.options = int_o;
     } else if (m == "pdss") {
       x.pdss = true;
       x.options = pdss_o;
@@ -263,9 +265,56 @@ Curves CurvesAt(const cso::PlantFamily& f, const cso::DesignPoint& d, const cso:
   return c;
 }
 
+// What identifies the result: the model's JSON without what the optimization does not depend on
+// (descriptions, channel names, the value of the design parameter, which is optimized or set by
+// the settings) and the settings as read.
+std::string MemoKey(const io::Project& p, const CsoSettings& w) {
+  if (!p.document.contains("model")) return {};
+  io::Json m = p.document["model"];
+  for (const char* k : {"description", "input_names", "output_names"}) m.erase(k);
+  if (m.contains("network") && m["network"].contains("parameters"))
+    for (auto& q : m["network"]["parameters"])
+      if (q.contains("name") && q["name"] == w.parameter) q.erase("value");
+  if (m.contains("block")) m["block"].erase(w.parameter);
+  // The settings as read (defaults filled in), so that spelling out a default is the same key.
+  std::string k = m.dump() + "|" + w.parameter + "|" + std::to_string(w.input) + "," +
+                  std::to_string(w.output) + "|pdss:" + std::to_string(w.pdss.order) + "," +
+                  std::to_string((int)w.pdss.local.order) + "," + std::to_string((int)w.pdss.local.scaling) +
+                  "," + std::to_string((int)w.pdss.fit.underdetermined);
+  for (double v : w.pdss.samples) k += "," + optim::FormatNumber(v);
+  for (const Method& x : w.methods) {
+    const cso::CsoOptions& o = x.options;
+    k += "|" + x.name + ":" + o.solver;
+    for (double v : {o.p.lower, o.p.upper, o.kp.lower, o.kp.upper, o.omega_c.lower, o.omega_c.upper,
+                     o.omega_b.lower, o.omega_b.upper, o.start.p, o.start.kp, o.start.omega_c,
+                     o.start.omega_b, o.alpha, o.A, o.M, o.w_min, o.w_max, o.hinf_tolerance,
+                     o.stability_margin, o.tolerance, o.lambda, o.step0, o.delta})
+      k += "," + optim::FormatNumber(v);
+    for (long v : {(long)o.optimize_p, (long)o.initial_frequencies, (long)o.max_exchange_rounds,
+                   (long)o.max_iterations, (long)o.starts, (long)o.seed, (long)o.max_line_iterations})
+      k += "," + std::to_string(v);
+  }
+  return k;
+}
+
+StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
+                    const RunControl& control);
+
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
-  const io::JsonReader sr(spec.settings, spec.path + ".settings");
-  const CsoSettings w = ReadSettings(p, sr);
+  const CsoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
+  static StudyResultMemo memo;
+  const std::string key = MemoKey(p, w);
+  if (auto hit = key.empty() ? std::nullopt : memo.Find(key)) {
+    hit->log.push_back("the same model and settings ran before in this session: stored result");
+    return std::move(*hit);
+  }
+  StudyResult r = Compute(p, spec, w, control);
+  if (r.status == StudyStatus::kOk && !control.Cancelled() && !key.empty()) memo.Insert(key, r);
+  return r;
+}
+
+StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
+                    const RunControl& control) {
   const io::StructuralModel& model = *p.model.structure;
   StudyResult r;
   control.Report(0.0, "plant families");

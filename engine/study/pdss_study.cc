@@ -663,32 +663,10 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const PdssSetti
   return r;
 }
 
-// The last results by (model, settings): a study is deterministic, so running it again with the
-// same model and settings (the UI's re-run, a project whose references changed) returns the
-// stored result instead of repeating minutes of eigen-solves and ν-gaps.
-class ResultMemo {
- public:
-  std::optional<StudyResult> Find(const std::string& key) {
-    std::lock_guard<std::mutex> lock(mu_);
-    for (const auto& [k, v] : entries_)
-      if (k == key) return v;
-    return std::nullopt;
-  }
-  void Insert(const std::string& key, const StudyResult& r) {
-    std::lock_guard<std::mutex> lock(mu_);
-    entries_.emplace_front(key, r);
-    if (entries_.size() > 8) entries_.pop_back();  // a few MB each (figures, tables)
-  }
-
- private:
-  std::mutex mu_;
-  std::list<std::pair<std::string, StudyResult>> entries_;
-};
-
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   const PdssSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   const std::string model_key = ModelKey(p, w);
-  static ResultMemo memo;
+  static StudyResultMemo memo;
   const std::string key =
       model_key.empty() ? std::string() : model_key + "|settings=" + spec.settings.dump();
   StudyResult r;

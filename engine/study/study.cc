@@ -111,6 +111,19 @@ const std::vector<StudyType>& StudyTypes() {
   return types;
 }
 
+std::optional<StudyResult> StudyResultMemo::Find(const std::string& key) {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const auto& [k, v] : entries_)
+    if (k == key) return v;
+  return std::nullopt;
+}
+
+void StudyResultMemo::Insert(const std::string& key, const StudyResult& r) {
+  std::lock_guard<std::mutex> lock(mu_);
+  entries_.emplace_front(key, r);
+  if (entries_.size() > 8) entries_.pop_back();  // a few MB each (figures, tables)
+}
+
 const StudyType* FindStudyType(const std::string& type) {
   for (const auto& t : StudyTypes())
     if (t.type == type) return &t;

@@ -5,7 +5,10 @@
 
 #include <atomic>
 #include <functional>
+#include <list>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,6 +67,19 @@ struct RunControl {
   void ReportIteration(int it, double cost, double infeasibility) const {
     if (iteration) iteration(it, cost, infeasibility);
   }
+};
+
+/// The last results by key (model and settings): a study is deterministic, so running it again
+/// with the same model and settings (the UI's re-run, a project whose references changed)
+/// returns the stored result instead of repeating the computation. Thread-safe; keeps 8.
+class StudyResultMemo {
+ public:
+  std::optional<StudyResult> Find(const std::string& key);
+  void Insert(const std::string& key, const StudyResult& r);
+
+ private:
+  std::mutex mu_;
+  std::list<std::pair<std::string, StudyResult>> entries_;
 };
 
 struct StudyType {
