@@ -193,6 +193,29 @@ ImVec2 MassPosition(const io::Json& masses, size_t i) {
   return ImVec2((float)i, 0.0f);
 }
 
+// The drawing area of an editor: an invisible button over the rest of the window (at least
+// 120 × 100 px), clipped to it; the caller draws into `dl` and pops the clip rectangle.
+struct CanvasArea {
+  ImVec2 a, b, size;
+  bool hovered = false, clicked = false;
+  ImDrawList* dl = nullptr;
+};
+
+CanvasArea BeginCanvasArea(const char* id) {
+  CanvasArea c;
+  c.a = ImGui::GetCursorScreenPos();
+  c.size = ImGui::GetContentRegionAvail();
+  c.size.x = std::max(c.size.x, 120.0f);
+  c.size.y = std::max(c.size.y, 100.0f);
+  ImGui::InvisibleButton(id, c.size);
+  c.hovered = ImGui::IsItemHovered();
+  c.clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
+  c.dl = ImGui::GetWindowDrawList();
+  c.b = ImVec2(c.a.x + c.size.x, c.a.y + c.size.y);
+  c.dl->PushClipRect(c.a, c.b, true);
+  return c;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -529,16 +552,12 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
   const bool stale = !error_.empty() && HasError("model.block");
   ImGui::TextDisabled(
       "%s", stale ? "Preview of the last valid values." : "Click a node to place the actuator or the sensor.");
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  size = ImGui::GetContentRegionAvail();
-  size.x = std::max(size.x, 120.0f);
-  size.y = std::max(size.y, 100.0f);
-  ImGui::InvisibleButton("##block_canvas", size);
-  const bool hovered = ImGui::IsItemHovered();
-  const bool clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  dl->PushClipRect(a, b, true);
+  const CanvasArea area = BeginCanvasArea("##block_canvas");
+  size = area.size;
+  const ImVec2 a = area.a, b = area.b;
+  const bool hovered = area.hovered;
+  const bool clicked = area.clicked;
+  ImDrawList* dl = area.dl;
   const Canvas c = Canvas::Fit(a, b, 0, spec.Lx, 0, spec.Ly, 28.0f);
   drawing_ = c;
   const double hx0 = g.hole_i0 * g.dx, hx1 = g.hole_i1 * g.dx, hy0 = g.hole_j0 * g.dy, hy1 = g.hole_j1 * g.dy;
@@ -824,15 +843,11 @@ void StructureEditor::LumpedDrawing(ImVec2 size) {
     for (auto& m : masses) m.erase("position");
     Edited(true);
   }
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  size = ImGui::GetContentRegionAvail();
-  size.x = std::max(size.x, 120.0f);
-  size.y = std::max(size.y, 100.0f);
-  ImGui::InvisibleButton("##lumped_canvas", size);
-  const bool hovered = ImGui::IsItemHovered();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  dl->PushClipRect(a, b, true);
+  const CanvasArea area = BeginCanvasArea("##lumped_canvas");
+  size = area.size;
+  const ImVec2 a = area.a, b = area.b;
+  const bool hovered = area.hovered;
+  ImDrawList* dl = area.dl;
   std::vector<ImVec2> pos(n);
   float xa = 0, xb = 1, ya = 0, yb = 0;
   for (int i = 0; i < n; ++i) {
@@ -1106,15 +1121,11 @@ void StructureEditor::BeamDrawing(ImVec2 size) {
                                   : 1.0));
   const int nodes = (int)xn.size();
   ImGui::TextDisabled("Node 0 on the left; click a node to find it in the table.");
-  const ImVec2 a = ImGui::GetCursorScreenPos();
-  size = ImGui::GetContentRegionAvail();
-  size.x = std::max(size.x, 120.0f);
-  size.y = std::max(size.y, 100.0f);
-  ImGui::InvisibleButton("##beam_canvas", size);
-  const bool hovered = ImGui::IsItemHovered();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 b(a.x + size.x, a.y + size.y);
-  dl->PushClipRect(a, b, true);
+  const CanvasArea area = BeginCanvasArea("##beam_canvas");
+  size = area.size;
+  const ImVec2 a = area.a, b = area.b;
+  const bool hovered = area.hovered;
+  ImDrawList* dl = area.dl;
   const double L = std::max(1e-9, xn.back());
   const Canvas c = Canvas::Fit(a, b, -0.08 * L, 1.08 * L, -0.25 * L, 0.25 * L, 10.0f);
   drawing_ = c;
