@@ -7,6 +7,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <random>
 
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
@@ -78,6 +79,11 @@ DesignPoint Clamp(const CsoOptions& o, DesignPoint d) {
 }
 
 double MassOf(const PlantFamily& f, double p) { return f.mass ? f.mass(p) : p; }
+// m̄ of eq. (2-4): the largest mass over the bounds of p ("over-bar refers to the maximum",
+// §2-5): at the upper bound for the 2-mass m, at the lower bound for the hole height Hy.
+double MassBar(const PlantFamily& f, const CsoOptions& o) {
+  return std::max(MassOf(f, o.p.lower), MassOf(f, o.p.upper));
+}
 
 // Relative step of the central difference in p (G(p) has no analytic p-derivative for a
 // general family; the PDSS and network models are smooth in p).
@@ -293,7 +299,7 @@ Nlp BuildNlp(const PlantFamily& family, const CsoOptions& o, const Layout& l,
     // eq. (2-4): ω̄b/ωb + α m/m̄ with ω̄b, m̄ the upper bounds.
     // Scaled by the objective at the start point (a positive factor: the same minimizer), so
     // that the backend sees a cost of order 1 whatever ω̄b is.
-    const double m_bar = MassOf(family, o.p.upper);
+    const double m_bar = MassBar(family, o);
     const double scale = 1.0 / (o.omega_b.upper / fixed.omega_b + o.alpha * MassOf(family, fixed.p) / m_bar);
     const double wb_bar = o.omega_b.upper * scale;
     const double alpha = o.alpha * scale;
@@ -506,7 +512,7 @@ bool RestoreFeasibility(const PlantFamily& family, const CsoOptions& o, DesignPo
 }
 
 double Objective(const PlantFamily& family, const CsoOptions& o, const DesignPoint& d) {
-  return o.omega_b.upper / d.omega_b + o.alpha * MassOf(family, d.p) / MassOf(family, o.p.upper);
+  return o.omega_b.upper / d.omega_b + o.alpha * MassOf(family, d.p) / MassBar(family, o);
 }
 
 // Validation of the family and options common to both methods; false with out filled.
@@ -667,6 +673,9 @@ CsoCheck CheckDesign(const PlantFamily& family, const DesignPoint& x, double A, 
     c.margin = 1.0 - c.hinf_norm;
     c.pm_deg = a.margins.pm_deg;
     c.gm_db = a.margins.gm_db;
+    c.gm_min_db = a.margins.gm_db;
+    for (const lti::PhaseCrossover& x : a.margins.phase_crossovers)
+      if (std::abs(x.gain_margin_db) < std::abs(c.gm_min_db)) c.gm_min_db = x.gain_margin_db;
     c.ms = a.margins.ms;
   } catch (const std::exception&) {
     c.evaluated = false;
@@ -755,6 +764,9 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
   }
   out.solver = run.solver->name();
 
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+
   // Figure 5-4.
   double wb = design.omega_b, s = o.step0, step_used = kInf;
   bool have = false;
@@ -782,6 +794,21 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
       x0.omega_b = wb;
       const int it0 = out.iterations;
       Exchange ex = SolveWithExchange(run, l, x0, omega);
+      // The inner problem is not convex in x_c: when the start design is infeasible at the
+      // start bandwidth (e.g. it does not stabilize this structure), try the seeded starts
+      // (log-uniform in the bounds of Kp, ωc; hinfstruct's random starts) and keep the first
+      // feasible one, or the lowest norm. Later steps warm-start from the last feasible design.
+      for (int j = 1; j < o.starts && !have && ex.status != CsoStatus::kCancelled && !ex.exact.feasible(); ++j) {
+        DesignPoint xs = x0;
+        if (l.has_p) xs.p = o.p.lower + (o.p.upper - o.p.lower) * uniform(rng);
+        xs.kp = o.kp.lower * std::pow(o.kp.upper / o.kp.lower, uniform(rng));
+        xs.omega_c = o.omega_c.lower * std::pow(o.omega_c.upper / o.omega_c.lower, uniform(rng));
+        Exchange e = SolveWithExchange(run, l, xs, omega);
+        const auto norm = [](const Exchange& z) {
+          return z.exact.evaluated && z.exact.stable ? z.exact.norm : kInf;
+        };
+        if (e.status == CsoStatus::kCancelled || e.exact.feasible() || norm(e) < norm(ex)) ex = e;
+      }
       step.inner_iterations = out.iterations - it0;
       if (ex.status == CsoStatus::kCancelled) {
         out.status = CsoStatus::kCancelled;
@@ -791,8 +818,10 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
         return out;
       }
       step.hinf_norm = ex.exact.evaluated && ex.exact.stable ? ex.exact.norm : kInf;
-      feasible = ex.exact.feasible() &&
-                 (ex.status == CsoStatus::kOk || ex.status == CsoStatus::kNotConverged);
+      // The exact re-check decides: a stable design with ‖Wp S‖∞ ≤ 1 makes this ωb feasible
+      // however the NLP ended (SLSQP can report "infeasible" on the kinks of the pole rows
+      // from a point whose exact norm is well below 1).
+      feasible = ex.exact.feasible();
       examined.emplace_back(wb, feasible);
       if (feasible) {
         design = ex.x;

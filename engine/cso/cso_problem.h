@@ -95,7 +95,9 @@ struct CsoOptions {
   int max_iterations = 1000;  // per NLP solve (Table 5-2 "maximum iterations")
   double tolerance = 1e-9;    // NLP optimality tolerance
 
-  // Integrated method: seeded multi-start (Table 5-2 "random start").
+  // Seeded multi-start (Tables 5-2, 6-5 "random start"). Integrated: `starts` runs, the first
+  // from `start`. Nested: when the inner solve from `start` is infeasible at the start
+  // bandwidth, up to starts − 1 more inner solves there from random x_c.
   int starts = 1;
   std::uint64_t seed = 1;
 
@@ -136,6 +138,9 @@ struct CsoCheck {
   double spectral_abscissa = 0.0;
   double pm_deg = 0.0;          // L = CG, first gain crossover (the thesis tables' convention)
   double gm_db = 0.0;           // first phase crossover
+  /// The smallest |GM| over all phase crossovers, with its sign (MATLAB's `margin`; what thesis
+  /// A's chapter 6 tables report: with one phase crossover, as in Table 5-1, it is gm_db).
+  double gm_min_db = 0.0;
   double ms = 0.0;              // ‖S‖∞
   bool feasible() const { return evaluated && stable && hinf_norm <= 1.0 + 1e-12; }
 };

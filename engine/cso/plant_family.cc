@@ -17,6 +17,18 @@ void CheckChannel(long count, long index, const char* what) {
 
 }  // namespace
 
+std::function<double(double)> MassFunction(const io::StructuralModel& model,
+                                           const std::string& parameter) {
+  if (const auto* b = std::get_if<structure::BlockWithHoleSpec>(&model.spec)) {
+    if (parameter != "Hy_percent") return {};
+    // The solid area times depth and density: 756 (1 − Hx·Hy/10⁴) kg for Table 6-1, exact on
+    // the mesh wherever the hole edges are grid lines (every sample), and continuous between.
+    const double full = b->material.rho * b->depth * b->Lx * b->Ly, hx = b->Hx_percent / 100.0;
+    return [full, hx](double hy) { return full * (1.0 - hx * hy / 100.0); };
+  }
+  return {};
+}
+
 PlantFamily TrueModelFamily(const io::StructuralModel& model, const std::string& parameter,
                             long output, long input) {
   if (std::string why = pdss::CheckParameterName(model, parameter); !why.empty())
@@ -28,6 +40,7 @@ PlantFamily TrueModelFamily(const io::StructuralModel& model, const std::string&
   PlantFamily f;
   f.name = "true model";
   f.parameter = parameter;
+  f.mass = MassFunction(model, parameter);
   f.plant = [shared, io, parameter, output, input](double p) {
     const Eigen::VectorXd point = Eigen::VectorXd::Constant(1, p);
     pdss::CheckParameterPoint(*shared, {parameter}, point, parameter);
@@ -79,6 +92,7 @@ PlantFamily PdssModelFamily(const io::StructuralModel& model, const std::string&
   PlantFamily f;
   f.name = "PDSS model (mo = " + std::to_string(options.order) + ")";
   f.parameter = parameter;
+  f.mass = MassFunction(model, parameter);
   f.plant = [pm, output, input](double p) {
     return pm->Evaluate(Eigen::VectorXd::Constant(1, p)).Channel(output, input);
   };

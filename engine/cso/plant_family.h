@@ -4,6 +4,7 @@
 // evaluated frozen at p (eq. (4-2)).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,11 @@
 #include "pdss/sampling.h"
 
 namespace ew::cso {
+
+/// m(p) for the α term of eq. (2-4): the block's mass as a function of Hy_percent; empty (the
+/// mass is p itself, §2-6) for other models and parameters.
+std::function<double(double)> MassFunction(const io::StructuralModel& model,
+                                           const std::string& parameter);
 
 /// The true model: the structure with `parameter` set to p, all its computed modes (frequency
 /// order, mass-normalized, pdss::TrueModel), channel (output, input). Throws ew::InputError when

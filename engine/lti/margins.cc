@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
@@ -38,6 +40,26 @@ std::string MarginsOptions::Check() const {
   if (grid_points < 10) return "grid_points: expected at least 10, got " + std::to_string(grid_points);
   return "";
 }
+
+// A sign change of Im L between samples i and i + 1 is a phase crossover only if the phase
+// leaves −180° by more than round-off around it: |Im L| / |L| above kPhaseResolution at one of
+// the samples i − 1 … i + 2. Far below the bandwidth, a rigid-body double integrator under a
+// lead controller has arg L = −180° + O(ω/ωc) while |L| ~ 1e12; there the computed Im L is
+// round-off of relative size 1e-6 and changes sign at random (spurious crossings with a
+// "gain margin" of −250 dB, e.g. the block with a hole of thesis A chapter 6).
+namespace {
+
+constexpr double kPhaseResolution = 1e-5;  // rad
+
+bool PhaseResolved(const std::vector<std::complex<double>>& g, size_t i) {
+  const size_t a = i > 0 ? i - 1 : 0, b = std::min(g.size() - 1, i + 2);
+  for (size_t k = a; k <= b; ++k)
+    if (std::isfinite(std::abs(g[k])) && std::fabs(g[k].imag()) > kPhaseResolution * std::abs(g[k]))
+      return true;
+  return false;
+}
+
+}  // namespace
 
 MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
   loop.Validate("loop");
@@ -94,7 +116,8 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
     // Phase crossover: Im L changes sign while Re L < 0. A sign change of Im L through a pole
     // (|L| → ∞ between the samples) is excluded by checking the refined point.
     const double i0 = g[i].imag(), i1 = g[i + 1].imag();
-    if ((i0 * i1 < 0 || i1 == 0.0) && (g[i].real() < 0 || g[i + 1].real() < 0)) {
+    if ((i0 * i1 < 0 || i1 == 0.0) && (g[i].real() < 0 || g[i + 1].real() < 0) &&
+        PhaseResolved(g, i)) {
       const double wp = i1 == 0.0 ? w[i + 1] : Bisect(imag, w[i], w[i + 1]);
       const std::complex<double> lp = L(wp);
       if (lp.real() < 0 && std::fabs(lp.imag()) <= 1e-6 * std::abs(lp) && std::isfinite(std::abs(lp))) {

@@ -12,6 +12,7 @@ StudyType OptimizationStudyType();  // study/optimization_study.cc
 StudyType LoopAnalysisStudyType();  // study/loop_study.cc
 StudyType PdssStudyType();  // study/pdss_study.cc
 StudyType CsoStudyType();  // study/cso_study.cc
+StudyType ParetoStudyType();  // study/pareto_study.cc
 
 /// Settings helper shared by the study types: a channel given as an index from 0 or as one of
 /// the model's input/output `names`; `what` is "inputs" or "outputs" for the message.

@@ -106,6 +106,7 @@ const std::vector<StudyType>& StudyTypes() {
     t.push_back(LoopAnalysisStudyType());
     t.push_back(PdssStudyType());
     t.push_back(CsoStudyType());
+    t.push_back(ParetoStudyType());
     return t;
   }();
   return types;
