@@ -1,7 +1,7 @@
 # The ImGui application (one UI for all three runners) and the plot layer.
 set(EW_IMGUI_BACKENDS ${IMGUI_SRC}/backends)
 
-add_library(ew_ui STATIC app.cc cso_view.cc figure_view.cc mode_shape_view.cc structure_editor.cc plot/plot.cc platform_common.cc
+add_library(ew_ui STATIC app.cc cso_panel.cc cso_view.cc figure_view.cc mode_shape_view.cc structure_editor.cc plot/plot.cc platform_common.cc
             $<IF:$<BOOL:${EIGENWORK_WASM}>,platform_web.cc,platform_native.cc>)
 target_include_directories(ew_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(ew_ui SYSTEM PRIVATE ${STB_INCLUDE_DIR})

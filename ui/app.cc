@@ -198,6 +198,59 @@ std::string App::ApplyProjectText(const std::string& text) {
   }
 }
 
+std::string App::ApplyStudySettings(const std::string& name, const io::Json& settings) {
+  if (!project_) return "no project is open";
+  io::Json doc = project_->document;
+  bool found = false;
+  for (auto& st : doc["studies"])
+    if (st.value("name", std::string()) == name) {
+      st["settings"] = settings;
+      found = true;
+    }
+  if (!found) return "no study named \"" + name + "\"";
+  try {
+    io::Project p = io::ParseProject(doc.dump(), project_name_);
+    project_ = std::move(p);
+    editor_text_ = io::SerializeProject(*project_);
+    editor_error_.clear();
+    results_.erase(name);
+    Log(LogLevel::kInfo, "applied new settings to study " + name);
+    ProjectChanged();
+    return "";
+  } catch (const std::exception& e) {
+    Log(LogLevel::kError, std::string("settings not applied: ") + e.what());
+    return e.what();
+  }
+}
+
+void App::CsoPanelWindow() {
+  if (!ImGui::Begin("CSO panel", &show_cso_)) {
+    ImGui::End();
+    return;
+  }
+  const StudySpec* spec = project_ ? project_->FindStudy(selected_study_) : nullptr;
+  if (!spec) {
+    ImGui::TextDisabled("Select a cso or pareto study in the Project panel.");
+    ImGui::End();
+    return;
+  }
+  bool running = false;
+  for (const auto& j : jobs_) running |= j->study_name() == spec->name;
+  const std::string name = spec->name;
+  CsoPanel::Hooks hooks;
+  hooks.apply = [this, name](const io::Json& s) { return ApplyStudySettings(name, s); };
+  hooks.run = [this, name] {
+    StartStudy(name);
+    show_results_ = true;
+  };
+  hooks.inspect = [this](const std::string& figure) {
+    select_figure_ = figure;
+    show_results_ = true;
+  };
+  cso_panel_.Draw(*spec, running ? nullptr : ResultOf(name), running, hooks);
+  ImGui::End();
+}
+
 std::string App::ProjectText() const { return project_ ? io::SerializeProject(*project_) : ""; }
 
 void App::ProjectChanged() {
@@ -396,6 +449,7 @@ void App::Frame() {
                          options_.ui_scale});
   }
   if (show_solver_ && !fixed_layout_) SolverPanel();
+  if (show_cso_) CsoPanelWindow();
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
   FileDialog();
@@ -411,6 +465,7 @@ std::vector<std::string> App::OpenWindows() const {
   if (show_results_) w.push_back("Study results");
   if (show_mode_shapes_) w.push_back("Mode shapes");
   if (show_structure_) w.push_back("Structure editor");
+  if (show_cso_) w.push_back("CSO panel");
   if (show_about_) w.push_back("About eigenwork");
   if (show_solver_ && !(jobs_.empty() && last_solve_.it.empty())) w.push_back("Solver progress");
   return w;
@@ -420,7 +475,7 @@ bool App::ShowWindow(const std::string& title, bool show) {
   const std::map<std::string, bool*> windows = {
       {"Project", &show_project_}, {"Log", &show_log_}, {"Bode plot", &show_bode_},
       {"Study results", &show_results_}, {"About eigenwork", &show_about_}, {"Mode shapes", &show_mode_shapes_},
-      {"Structure editor", &show_structure_}};
+      {"Structure editor", &show_structure_}, {"CSO panel", &show_cso_}};
   auto it = windows.find(title);
   if (it == windows.end()) return false;
   *it->second = show;
@@ -466,6 +521,7 @@ void App::MenuBar() {
     Mark("View>Structure editor");
     ImGui::MenuItem("Log", nullptr, &show_log_);
     ImGui::MenuItem("Solver progress", nullptr, &show_solver_);
+    ImGui::MenuItem("CSO panel", nullptr, &show_cso_);
     ImGui::Separator();
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
     ImGui::EndMenu();
@@ -511,7 +567,10 @@ void App::ProjectPanel() {
       ImGui::PushID(s.name.c_str());
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      if (ImGui::Selectable(s.name.c_str(), selected_study_ == s.name)) selected_study_ = s.name;
+      if (ImGui::Selectable(s.name.c_str(), selected_study_ == s.name)) {
+        selected_study_ = s.name;
+        if (s.type == "cso" || s.type == "pareto") show_cso_ = true;
+      }
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(s.type.c_str());
       ImGui::TableNextColumn();
@@ -709,7 +768,11 @@ void App::ResultsView() {
       ImGui::EndTabItem();
     }
     for (const Figure& f : r->figures) {
-      if (!ImGui::BeginTabItem(("figure: " + f.name).c_str())) continue;
+      const bool select = select_figure_ == f.name;
+      if (select) select_figure_.clear();
+      if (!ImGui::BeginTabItem(("figure: " + f.name).c_str(), nullptr,
+                               select ? ImGuiTabItemFlags_SetSelected : 0))
+        continue;
       bool do_export = ImGui::SmallButton("Export PNG");
       ImVec2 a = ImGui::GetCursorScreenPos();
       ImVec2 avail = ImGui::GetContentRegionAvail();

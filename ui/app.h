@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "figure_view.h"
+#include "cso_panel.h"
 #include "mode_shape_view.h"
 #include "structure_editor.h"
 #include "io/project.h"
@@ -138,6 +139,10 @@ class App {
   void ResultsView();
   void AboutWindow();
   void SolverPanel();
+  void CsoPanelWindow();
+  /// Replaces the settings of study `name` (validated with the whole project); drops that study's
+  /// result only. "" when applied, else the reason (the open project is kept).
+  std::string ApplyStudySettings(const std::string& name, const io::Json& settings);
   void FileDialog();
   void StartStudy(const std::string& name);
   void StartSpec(const StudySpec& spec);
@@ -176,6 +181,9 @@ class App {
   bool fixed_layout_ = false;
   ModeShapeView mode_shapes_;  // ui/mode_shape_view.h
   bool show_mode_shapes_ = false;
+  CsoPanel cso_panel_;  // ui/cso_panel.h
+  bool show_cso_ = false;
+  std::string select_figure_;  // a figure tab the Study results window selects once
   StructureEditor structure_editor_;  // ui/structure_editor.h
   bool show_structure_ = false;
   // native file dialog

@@ -1,0 +1,181 @@
+#include "cso_panel.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+namespace ew::ui {
+
+namespace {
+
+// The bounds the studies use when the settings leave them out (docs/schema.md): the cso study's
+// (2-mass showcase, eq. (2-16)) and the pareto study's (eq. (6-2)).
+constexpr double kCsoBounds[4][2] = {{0.35, 1.4}, {1e-2, 1e4}, {1e-2, 1e3}, {1e-2, 1e3}};
+constexpr double kParetoBounds[4][2] = {{5, 85}, {1e8, 1e10}, {2e3, 5e3}, {5e2, 5e3}};
+constexpr const char* kBoundKeys[4] = {"", "Kp", "omega_c", "omega_b"};
+constexpr double kGolden = 0.6180339887498949;
+
+void Heading(const char* text) {
+  ImGui::Spacing();
+  ImGui::TextUnformatted(text);
+  ImGui::Separator();
+}
+
+}  // namespace
+
+void CsoPanel::Load(const StudySpec& spec) {
+  study_ = spec.name;
+  loaded_text_ = spec.settings.dump();
+  base_ = spec.settings.is_object() ? spec.settings : io::Json::object();
+  type_ = spec.type;
+  const bool pareto = type_ == "pareto";
+  parameter_ = base_.value("parameter", std::string(pareto ? "Hy_percent" : "m"));
+  for (int i = 0; i < 4; ++i) {
+    const std::string key = i == 0 ? parameter_ : kBoundKeys[i];
+    for (int j = 0; j < 2; ++j) bounds_[i][j] = (pareto ? kParetoBounds : kCsoBounds)[i][j];
+    if (base_.contains("bounds") && base_["bounds"].contains(key) && base_["bounds"][key].size() == 2)
+      for (int j = 0; j < 2; ++j) bounds_[i][j] = base_["bounds"][key][j].get<double>();
+  }
+  method_ = base_.value("method", std::string("nested")) == "integrated" ? 1 : 0;
+  const io::Json nested = base_.value("nested", io::Json::object());
+  lambda_ = std::abs(nested.value("lambda", 0.5) - kGolden) < 1e-6 ? 1 : 0;
+  alpha_ = pareto ? base_.value("contour_alpha", 0.4) : base_.value("alpha", 0.0);
+  starts_ = method_ == 0 ? nested.value("starts", 1)
+                         : base_.value("integrated", io::Json::object()).value("starts", 1);
+  const io::Json ord = base_.value("orderings", io::Json::array({"shape"}));
+  shape_ = frequency_ = false;
+  for (const auto& o : ord) {
+    shape_ |= o == "shape";
+    frequency_ |= o == "frequency";
+  }
+  error_.clear();
+}
+
+io::Json CsoPanel::Edited() const {
+  io::Json s = base_;
+  for (int i = 0; i < 4; ++i) s["bounds"][i == 0 ? parameter_ : kBoundKeys[i]] = {bounds_[i][0], bounds_[i][1]};
+  if (type_ == "pareto") {
+    s["method"] = method_ == 1 ? "integrated" : "nested";
+    s["nested"]["lambda"] = lambda_ == 1 ? kGolden : 0.5;
+    s[method_ == 1 ? "integrated" : "nested"]["starts"] = starts_;
+    s["contour_alpha"] = alpha_;
+    io::Json ord = io::Json::array();
+    if (shape_) ord.push_back("shape");
+    if (frequency_) ord.push_back("frequency");
+    s["orderings"] = ord;
+  } else {
+    s["alpha"] = alpha_;
+  }
+  return s;
+}
+
+void CsoPanel::Draw(const StudySpec& spec, const StudyResult* r, bool running, const Hooks& hooks) {
+  if (spec.type != "cso" && spec.type != "pareto") {
+    ImGui::TextDisabled("Select a cso or pareto study in the Project panel.");
+    return;
+  }
+  if (spec.name != study_ || spec.settings.dump() != loaded_text_) Load(spec);
+  const bool pareto = type_ == "pareto";
+  ImGui::Text("%s (%s): %s", spec.name.c_str(), spec.type.c_str(),
+              pareto ? "Pareto front of omega_b* against mass (thesis A §6-5 to §6-7)"
+                     : "controller-structure optimization (thesis A chapter 5)");
+  Heading("Settings");
+  if (pareto) {
+    ImGui::TextUnformatted("Model: PDSS, orderings");
+    ImGui::SameLine();
+    ImGui::Checkbox("shape", &shape_);
+    ImGui::SameLine();
+    ImGui::Checkbox("frequency", &frequency_);
+    ImGui::SetNextItemWidth(160);
+    ImGui::Combo("method at each value", &method_, "nested\0integrated\0");
+    if (method_ == 0) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(160);
+      ImGui::Combo("step reduction lambda", &lambda_, "0.5 (dichotomous)\0 0.618 (golden)\0");
+    }
+    ImGui::SetNextItemWidth(160);
+    ImGui::InputInt("random starts", &starts_);
+    ImGui::SetNextItemWidth(160);
+    ImGui::InputDouble("alpha of the contour figure", &alpha_, 0.1, 1.0, "%.4g");
+  } else {
+    ImGui::TextWrapped("Models and methods: the study's `methods` (true, PDSS, integrated, nested "
+                       "lambda 0.5 and golden) are all run.");
+    ImGui::SetNextItemWidth(160);
+    ImGui::InputDouble("alpha (mass weight of eq. (2-4))", &alpha_, 0.1, 1.0, "%.4g");
+  }
+  if (ImGui::BeginTable("bounds", 3, ImGuiTableFlags_SizingFixedFit)) {
+    for (int i = 0; i < 4; ++i) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(i == 0 ? parameter_.c_str() : kBoundKeys[i]);
+      for (int j = 0; j < 2; ++j) {
+        ImGui::TableNextColumn();
+        ImGui::SetNextItemWidth(130);
+        ImGui::PushID(i * 2 + j);
+        ImGui::InputDouble(j == 0 ? "lower" : "upper", &bounds_[i][j], 0, 0, "%.6g");
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::BeginDisabled(running);
+  if (ImGui::Button("Apply and run")) {
+    error_ = hooks.apply ? hooks.apply(Edited()) : "";
+    if (error_.empty() && hooks.run) hooks.run();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Revert fields")) Load(spec);
+  if (running) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("running: progress and Cancel in the solver panel");
+  }
+  if (!error_.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", error_.c_str());
+
+  Heading("Results against the thesis");
+  if (!r) {
+    ImGui::TextDisabled("not run yet");
+    return;
+  }
+  if (!r->message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r->message.c_str());
+  if (!r->checks.empty() &&
+      ImGui::BeginTable("checks", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* c : {"quantity", "ours", "thesis", "tolerance", ""}) ImGui::TableSetupColumn(c);
+    ImGui::TableHeadersRow();
+    for (const Check& c : r->checks) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(c.reference.quantity.c_str());
+      if (!c.reference.source.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.reference.source.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.6g", c.value);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.6g", c.reference.value);
+      ImGui::TableNextColumn();
+      if (c.reference.relative) ImGui::Text("%.3g %%", 100 * c.reference.tolerance);
+      else ImGui::Text("%.3g", c.reference.tolerance);
+      ImGui::TableNextColumn();
+      if (c.pass) ImGui::TextColored(ImVec4(0.1f, 0.6f, 0.1f, 1), "reproduced");
+      else ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "differs");
+    }
+    ImGui::EndTable();
+  }
+  Heading("Inspect the optimum");
+  const std::pair<const char*, const char*> buttons[] = {
+      {"Bode of L", pareto ? "optimum_loop" : "open_loop"},
+      {"Sensitivity and bound", pareto ? "optimum_sensitivity" : "sensitivity"},
+      {"Step and disturbance", "optimum_step"},
+      {"Pareto front", "pareto"},
+      {"alpha sweep", "alpha_sweep"},
+      {"Contours", "contour"}};
+  bool first = true;
+  for (const auto& [label, fig] : buttons) {
+    if (!r->FindFigure(fig)) continue;
+    if (!first) ImGui::SameLine();
+    first = false;
+    if (ImGui::Button(label) && hooks.inspect) hooks.inspect(fig);
+  }
+  if (first) ImGui::TextDisabled("no figures in this result");
+}
+
+}  // namespace ew::ui
