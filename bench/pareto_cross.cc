@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 
 #include "cross_timing.h"
@@ -18,7 +19,18 @@
 #include "cso/plant_family.h"
 #include "io/project.h"
 
+int Run(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pareto_cross: %s\n", e.what());
+    return 1;
+  }
+}
+
+int Run(int argc, char** argv) {
   using namespace ew;
   int nx = 201, ny = 401, reps = 3;
   double from = 5, to = 85, step = 1;

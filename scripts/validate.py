@@ -41,6 +41,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", required=True)
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "validate"))
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep the results of an earlier run in --out for projects whose studies all have one "
+                         "(to regenerate the report after editing only docs/validation_notes)")
     a = ap.parse_args()
     examples = sorted(f for f in os.listdir(os.path.join(ROOT, "assets", "examples")) if f.endswith(".json"))
     fig_root = os.path.join(ROOT, "docs", "figures")
@@ -56,9 +59,13 @@ def main():
         stem = ex[:-5]
         project = json.load(open(os.path.join(ROOT, "assets", "examples", ex)))
         out = os.path.join(a.out, stem)
-        shutil.rmtree(out, ignore_errors=True)
-        proc = subprocess.run([a.bin, "run", os.path.join(ROOT, "assets", "examples", ex), "--out", out],
-                              capture_output=True, text=True)
+        have = all(os.path.exists(os.path.join(out, st["name"], "results.json")) for st in project.get("studies", []))
+        if a.reuse and have:
+            proc = subprocess.CompletedProcess([], 0, "", "")
+        else:
+            shutil.rmtree(out, ignore_errors=True)
+            proc = subprocess.run([a.bin, "run", os.path.join(ROOT, "assets", "examples", ex), "--out", out],
+                                  capture_output=True, text=True)
         lines += [f"## {project.get('name', stem)} (`assets/examples/{ex}`)", ""]
         if project.get("description"):
             lines += [project["description"], ""]

@@ -9,20 +9,24 @@ namespace ew::ui {
 
 namespace {
 
-// The methods of the cso study (engine/study/cso_study.cc) and their Table 5-1 column.
+// The methods of the cso study (engine/study/cso_study.cc).
 struct MethodRow {
   const char* prefix;
   const char* label;
-  double thesis_wb;  // Table 5-1's ωb* (NaN: no column)
 };
 constexpr MethodRow kRows[] = {
-    {"true_", "true model, m fixed", 4.1530},
-    {"true_free_", "true model, m free", NAN},
-    {"pdss_", "PDSS model", 4.2110},
-    {"integrated_", "integrated", 4.2109},
-    {"nested_half_", "nested, lambda 0.5", 4.2031},
-    {"nested_golden_", "nested, lambda 0.618", 4.2062},
+    {"true_", "true model, p fixed"},       {"true_free_", "true model, p free"},
+    {"pdss_", "PDSS model"},                {"integrated_", "integrated"},
+    {"nested_half_", "nested, lambda 0.5"}, {"nested_golden_", "nested, lambda 0.618"},
 };
+
+// The published value of a quantity: the reference of the study's validation block (Table 5-1
+// for two_mass.json, Table 6-4 for the block), if it has one.
+const io::Reference* ReferenceOf(const StudyResult& r, const std::string& quantity) {
+  for (const Check& c : r.checks)
+    if (c.reference.quantity == quantity) return &c.reference;
+  return nullptr;
+}
 
 void Cell(const StudyResult& r, const std::string& key, const char* fmt) {
   ImGui::TableNextColumn();
@@ -39,7 +43,7 @@ bool DrawCsoSummary(const StudyResult& r) {
                      "the controller on the true structure.");
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX;
   if (!ImGui::BeginTable("cso_summary", 11, flags)) return true;
-  for (const char* c : {"method", "m*", "omega_b*", "thesis omega_b*", "omega_c*", "Kp*",
+  for (const char* c : {"method", "p*", "omega_b*", "thesis omega_b*", "omega_c*", "Kp*",
                         "||Wp S||inf", "margin left", "PM [deg]", "GM [dB]", "iterations"})
     ImGui::TableSetupColumn(c);
   ImGui::TableHeadersRow();
@@ -52,13 +56,13 @@ bool DrawCsoSummary(const StudyResult& r) {
     const bool pass = ok && *ok == 1.0;
     ImGui::TextColored(pass ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.8f, 0.1f, 0.1f, 1), "%s %s",
                        pass ? "[ok]" : "[re-check failed]", m.label);
-    Cell(r, p + "m_opt", "%.4f");
-    Cell(r, p + "wb_opt", "%.4f");
+    Cell(r, p + "m_opt", "%.5g");
+    Cell(r, p + "wb_opt", "%.6g");
     ImGui::TableNextColumn();
-    if (std::isnan(m.thesis_wb)) ImGui::TextDisabled("-");
-    else ImGui::Text("%.4f", m.thesis_wb);
-    Cell(r, p + "wc_opt", "%.4f");
-    Cell(r, p + "Kp_opt", "%.4f");
+    if (const io::Reference* ref = ReferenceOf(r, p + "wb_opt")) ImGui::Text("%.5g", ref->value);
+    else ImGui::TextDisabled("-");
+    Cell(r, p + "wc_opt", "%.6g");
+    Cell(r, p + "Kp_opt", "%.5g");
     Cell(r, p + "hinf_norm", "%.6f");
     Cell(r, p + "hinf_margin", "%.2e");
     Cell(r, p + "pm_deg", "%.2f");

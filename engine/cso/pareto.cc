@@ -99,7 +99,7 @@ ParetoFront ComputeParetoFront(const PlantFamily& family, const ParetoOptions& o
     }
     std::lock_guard<std::mutex> lock(mu);
     ++done;
-    if (options.progress && !options.progress(done, n)) cancelled.store(true);
+    if (options.progress && !options.progress(done, n, pt)) cancelled.store(true);
   }, control);
 
   double best = -1.0;

@@ -21,6 +21,16 @@
 
 namespace ew::cso {
 
+struct ParetoPoint {
+  double p = 0.0;
+  double mass = 0.0;  // m(p) of the family (p itself when the family has no mass function)
+  CsoResult result;   // x.omega_b is ωb*(p) when ok()
+  bool ok() const {
+    return result.check.feasible() &&
+           (result.status == CsoStatus::kOk || result.status == CsoStatus::kNotConverged);
+  }
+};
+
 struct ParetoOptions {
   /// Parameter values of the front (e.g. Hy = 5, 6, …, 85 %).
   std::vector<double> values;
@@ -29,20 +39,12 @@ struct ParetoOptions {
   CsoOptions cso;
   bool nested = true;  // false: integrated optimization over {Kp, ωc, ωb} at each p
   int threads = 2;
-  /// Called after each finished point (from a worker thread, under a lock): points done, total.
-  /// Return false to cancel.
-  std::function<bool(size_t done, size_t total)> progress;
+  /// Called after each finished point (from a worker thread, under a lock): points done, total,
+  /// the point just finished. Return false to cancel.
+  std::function<bool(size_t done, size_t total, const ParetoPoint& point)> progress;
 
   /// Empty when valid, otherwise the first invalid option.
   std::optional<OptionError> Validate() const;
-};
-
-struct ParetoPoint {
-  double p = 0.0;
-  double mass = 0.0;     // m(p) of the family (p itself when the family has no mass function)
-  CsoResult result;      // x.omega_b is ωb*(p) when result.ok()
-  bool ok() const { return result.check.feasible() &&
-                           (result.status == CsoStatus::kOk || result.status == CsoStatus::kNotConverged); }
 };
 
 struct ParetoFront {

@@ -136,7 +136,8 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   w.pdss.fit.underdetermined = pdss::Underdetermined::kBasic;
   w.pdss.threads = 1;
   if (auto q = s.Optional("pdss")) {
-    q->RejectUnknownKeys({"samples", "order", "ordering", "scaling", "underdetermined"});
+    q->RejectUnknownKeys({"samples", "order", "modes", "ordering", "scaling", "underdetermined"});
+    if (auto v = q->Optional("modes")) w.pdss.local.modes = (int)v->IntegerInRange(1, model.modal.solver.num_modes);
     if (auto v = q->Optional("samples")) {
       const Eigen::VectorXd x = v->Vector();
       if (x.size() < 2) v->Fail("at least 2 sample values");
@@ -278,7 +279,7 @@ std::string MemoKey(const io::Project& p, const CsoSettings& w) {
   if (m.contains("block")) m["block"].erase(w.parameter);
   // The settings as read (defaults filled in), so that spelling out a default is the same key.
   std::string k = m.dump() + "|" + w.parameter + "|" + std::to_string(w.input) + "," +
-                  std::to_string(w.output) + "|pdss:" + std::to_string(w.pdss.order) + "," +
+                  std::to_string(w.output) + "|pdss:" + std::to_string(w.pdss.order) + "," + std::to_string(w.pdss.local.modes) + "," +
                   std::to_string((int)w.pdss.local.order) + "," + std::to_string((int)w.pdss.local.scaling) +
                   "," + std::to_string((int)w.pdss.fit.underdetermined);
   for (double v : w.pdss.samples) k += "," + optim::FormatNumber(v);
@@ -373,7 +374,11 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
       continue;
     }
     const std::string pre = m.name + "_";
-    r.Set(pre + "m_opt", res.x.p);
+    // p* and the structure's mass there (the 2-mass p is the mass m itself).
+    const auto mass = cso::MassFunction(model, w.parameter);
+    r.Set(pre + "m_opt", mass ? mass(res.x.p) : res.x.p);
+    if (w.parameter != "m")
+      r.Set(pre + (w.parameter == "Hy_percent" ? std::string("Hy_opt_percent") : w.parameter + "_opt"), res.x.p);
     r.Set(pre + "wb_opt", res.x.omega_b);
     r.Set(pre + "wc_opt", res.x.omega_c);
     r.Set(pre + "Kp_opt", res.x.kp);
@@ -381,8 +386,16 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     // optimum (for the true-model methods that is the optimization model itself; for the PDSS
     // methods see docs/validation_notes/two_mass.md), and on the optimization model.
     const cso::CsoCheck on_truth = m.pdss ? cso::CheckDesign(truth, res.x, o.A, o.M) : res.check;
-    r.Set(pre + "pm_deg", on_truth.pm_deg);
-    r.Set(pre + "gm_db", on_truth.gm_db);
+    if (on_truth.evaluated) {
+      r.Set(pre + "pm_deg", on_truth.pm_deg);
+      r.Set(pre + "gm_db", on_truth.gm_db);
+      r.Set(pre + "gm_min_db", on_truth.gm_min_db);
+    } else {
+      // E.g. a hole height between the grid lines of the block's mesh: the PDSS model has a
+      // value there, the finite-element model does not.
+      r.log.push_back(m.name + ": the true structure cannot be evaluated at " + w.parameter + " = " +
+                      optim::FormatNumber(res.x.p) + "; PM and GM are the model's");
+    }
     r.Set(pre + "hinf_ok", res.check.feasible() && res.check.spectral_abscissa < 0 ? 1.0 : 0.0);
     r.Set(pre + "iterations", res.iterations);
     r.Set(pre + "evaluations", res.evaluations);
@@ -392,7 +405,8 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     if (m.pdss) {
       r.Set(pre + "pm_deg_model", res.check.pm_deg);
       r.Set(pre + "gm_db_model", res.check.gm_db);
-      r.Set(pre + "hinf_norm_true_model", on_truth.hinf_norm);
+      if (on_truth.evaluated) r.Set(pre + "hinf_norm_true_model", on_truth.hinf_norm);
+      r.Set(pre + "gm_min_db_model", res.check.gm_min_db);
     }
     if (m.nested) r.Set(pre + "line_iterations", res.line_iterations);
     done.push_back({&m, &fam, std::move(res), on_truth});
@@ -421,10 +435,15 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
   row("line-search steps", [](D d) {
     return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
   });
-  row("PM [deg] (true structure)", [](D d) { return io::Json(d.on_truth.pm_deg); });
-  row("GM [dB] (true structure)", [](D d) { return io::Json(d.on_truth.gm_db); });
+  // "-" where the true structure has no model at the optimum (off the block's mesh).
+  auto on_truth = [](D d, double v) { return d.on_truth.evaluated ? io::Json(v) : io::Json("-"); };
+  row("PM [deg] (true structure)", [&](D d) { return on_truth(d, d.on_truth.pm_deg); });
+  row("GM [dB] (true structure)", [&](D d) { return on_truth(d, d.on_truth.gm_db); });
+  row("GM [dB] (true structure, smallest)", [&](D d) { return on_truth(d, d.on_truth.gm_min_db); });
+  row("PM [deg] (model)", [](D d) { return io::Json(d.result.check.pm_deg); });
+  row("GM [dB] (model, smallest)", [](D d) { return io::Json(d.result.check.gm_min_db); });
   row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
-  row("||Wp S||inf (true structure)", [](D d) { return io::Json(d.on_truth.hinf_norm); });
+  row("||Wp S||inf (true structure)", [&](D d) { return on_truth(d, d.on_truth.hinf_norm); });
   row("solver", [](D d) { return io::Json(d.result.solver); });
   r.tables.emplace_back("table_5_1", std::move(t));
 

@@ -450,9 +450,13 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
   size_t job = 0;
   auto progress_for = [&](const std::string& what) {
     const double from = 0.05 + 0.9 * double(job) / double(jobs), span = 0.9 / double(jobs);
-    return [&control, from, span, what](size_t done, size_t total) {
+    // The solver panel: one entry per finished point, cost ω̄b/ωb*(p) (eq. (2-4) at α = 0),
+    // infeasibility 1 for a point without a feasible design.
+    return [&control, from, span, what, wb_bar, job](size_t done, size_t total, const cso::ParetoPoint& pt) {
       control.Report(from + span * double(done) / double(total),
                      what + ": " + std::to_string(done) + "/" + std::to_string(total) + " points");
+      control.ReportIteration(int(job * total + done), pt.ok() ? wb_bar / pt.result.x.omega_b : 0.0,
+                              pt.ok() ? 0.0 : 1.0);
       return !control.Cancelled();
     };
   };

@@ -295,7 +295,7 @@ TEST(ParetoInput, APlantThatThrowsFailsItsPointOnlyAndCancelStops) {
   cso::ParetoOptions c = o;
   c.values = {0.6, 0.7, 0.8, 0.9};
   c.threads = 1;
-  c.progress = [](size_t done, size_t) { return done < 1; };
+  c.progress = [](size_t done, size_t, const cso::ParetoPoint&) { return done < 1; };
   const cso::ParetoFront rc = cso::ComputeParetoFront(truth, c);
   EXPECT_EQ(rc.status, cso::CsoStatus::kCancelled) << rc.message;
 }
