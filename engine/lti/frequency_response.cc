@@ -16,9 +16,9 @@ FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : 
   }
   Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(sys.A);
   H_ = hd.matrixH();
-  Eigen::MatrixXd Q = hd.matrixQ();
-  Bt_ = Q.transpose() * sys.B;
-  Ct_ = sys.C * Q;
+  // Q as the Householder sequence, O(n²) per column of B and row of C, not formed (O(n³)).
+  Bt_ = hd.matrixQ().transpose() * sys.B;
+  Ct_ = sys.C * hd.matrixQ();
 }
 
 Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {

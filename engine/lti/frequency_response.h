@@ -14,6 +14,10 @@ class FrequencyResponseEvaluator {
   explicit FrequencyResponseEvaluator(const StateSpace& sys);
   /// G(jω), outputs x inputs. Entries are ±inf when jω is (numerically) a pole.
   Eigen::MatrixXcd Evaluate(double omega) const;
+  /// The Hessenberg form H = QᵀAQ (Q orthogonal) and QᵀB, CQ, D: the same transfer function.
+  const Eigen::MatrixXd& hessenberg() const { return H_; }
+  const Eigen::MatrixXd& transformed_b() const { return Bt_; }
+  const Eigen::MatrixXd& transformed_c() const { return Ct_; }
 
  private:
   Eigen::MatrixXd H_;   // Qᵀ A Q, upper Hessenberg

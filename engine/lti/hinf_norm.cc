@@ -10,6 +10,7 @@
 
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
+#include "lti/pole_residue.h"
 
 namespace ew::lti {
 
@@ -63,91 +64,6 @@ std::pair<double, double> GoldenMax(const std::function<double(double)>& f, doub
     else { a = c; c = d; fc = fd; d = a + r * (b - a); fd = f(w(d)); }
   }
   return fc > fd ? std::make_pair(fc, w(c)) : std::make_pair(fd, w(d));
-}
-
-// Pole–residue form of a diagonalizable model, G(s) = D + Σ_i c_i b_iᵀ/(s − λ_i): c_i is column i
-// of C V, b_iᵀ row i of V⁻¹ B, for A V = V diag(λ).
-struct PoleResidue {
-  Eigen::VectorXcd lambda;
-  Eigen::MatrixXcd C;     // p × n
-  Eigen::MatrixXcd B;     // n × m
-  Eigen::MatrixXcd D;     // p × m
-  Eigen::VectorXd rnorm;  // ‖c_i‖ ‖b_iᵀ‖ = ‖R_i‖₂ of the rank-one residue R_i = c_i b_iᵀ
-  double condition = 1.0; // estimate of cond(V)
-  bool siso = false;      // then r holds the residues c_i b_i and d0 = D
-  Eigen::VectorXcd r;
-  std::complex<double> d0;
-};
-
-// The diagonal blocks of a real block-diagonal A with 1×1 and 2×2 blocks (the engine's modal
-// models), as (first row, size); empty when A is not of that form.
-std::vector<std::pair<long, long>> DiagonalBlocks(const Eigen::MatrixXd& A) {
-  const long n = A.rows();
-  std::vector<std::pair<long, long>> blocks;
-  for (long i = 0; i < n;) {
-    const long size = (i + 1 < n && (A(i + 1, i) != 0.0 || A(i, i + 1) != 0.0)) ? 2 : 1;
-    blocks.emplace_back(i, size);
-    i += size;
-  }
-  for (const auto& [first, size] : blocks)
-    for (long r = first; r < first + size; ++r)
-      for (long c = 0; c < n; ++c)
-        if ((c < first || c >= first + size) && A(r, c) != 0.0) return {};
-  return blocks;
-}
-
-// Eigen-decomposition of A into pole–residue form: block by block for a block-diagonal A, else
-// one dense eigenvalue problem with eigenvectors. Returns false if the eigenvalue problem fails.
-bool MakePoleResidue(const StateSpace& s, PoleResidue* pr) {
-  const long n = s.states();
-  using Cd = std::complex<double>;
-  pr->D = s.D.cast<Cd>();
-  pr->lambda.resize(n);
-  const auto blocks = DiagonalBlocks(s.A);
-  if (!blocks.empty()) {
-    pr->B.resize(n, s.inputs());
-    pr->C.resize(s.outputs(), n);
-    pr->condition = 1.0;
-    for (const auto& [i, size] : blocks) {
-      if (size == 1) {
-        pr->lambda[i] = s.A(i, i);
-        pr->B.row(i) = s.B.row(i).cast<Cd>();
-        pr->C.col(i) = s.C.col(i).cast<Cd>();
-        continue;
-      }
-      Eigen::EigenSolver<Eigen::Matrix2d> es(s.A.block<2, 2>(i, i), true);
-      if (es.info() != Eigen::Success) return false;
-      const Eigen::Matrix2cd V = es.eigenvectors();
-      const Eigen::Matrix2cd Vi = V.inverse();
-      const Eigen::JacobiSVD<Eigen::Matrix2cd> svd(V);
-      const double smin = svd.singularValues()(1);
-      pr->condition = std::max(pr->condition, smin > 0 ? svd.singularValues()(0) / smin : kInf);
-      pr->lambda.segment<2>(i) = es.eigenvalues();
-      pr->B.middleRows<2>(i) = Vi * s.B.middleRows(i, 2).cast<Cd>();
-      pr->C.middleCols<2>(i) = s.C.middleCols(i, 2).cast<Cd>() * V;
-    }
-  } else {
-    // Real modal form first (A P = P Λ_r with Λ_r real block diagonal: real LU instead of a
-    // complex one, a third of the cost), then the blocks as above.
-    Eigen::EigenSolver<Eigen::MatrixXd> es(s.A, true);
-    if (es.info() != Eigen::Success) return false;
-    const Eigen::MatrixXd P = es.pseudoEigenvectors();
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(P);
-    const double rc = lu.rcond();
-    if (!(rc > 0)) return false;
-    const StateSpace real_modal{es.pseudoEigenvalueMatrix(), lu.solve(s.B), s.C * P, s.D};
-    if (DiagonalBlocks(real_modal.A).empty() || !MakePoleResidue(real_modal, pr)) return false;
-    pr->condition /= rc;
-    return true;
-  }
-  pr->rnorm.resize(n);
-  for (long i = 0; i < n; ++i) pr->rnorm[i] = pr->C.col(i).norm() * pr->B.row(i).norm();
-  pr->siso = s.inputs() == 1 && s.outputs() == 1;
-  if (pr->siso) {
-    pr->r = pr->C.row(0).transpose().cwiseProduct(pr->B.col(0));
-    pr->d0 = pr->D(0, 0);
-  }
-  return true;
 }
 
 // 1/(jω − λ) without the scaling of the library's complex division (|jω − λ| is far from
@@ -250,8 +166,10 @@ namespace {
 // IntervalBound stays below (1 + tolerance)·γ_lb on every piece; beyond Ω ≥ 2 max|λ_i|,
 // σ_max ≤ σ_max(D) + 2 Σ‖R_i‖/Ω. A piece whose centre exceeds the bound holds a higher peak,
 // which raises γ_lb. Returns false with the reason in `why` when the Hamiltonian test must decide.
+// `eval` is the state-space evaluator if already built (for a dense A it was, for the
+// decomposition).
 bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& opt,
-               HinfResult* res, std::string* why) {
+               std::optional<FrequencyResponseEvaluator>& eval, HinfResult* res, std::string* why) {
   using Cd = std::complex<double>;
   const long n = pr.lambda.size();
   if (!(pr.condition <= opt.max_eigenvector_condition)) {
@@ -260,7 +178,8 @@ bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& 
   }
   // Rounding of the bound's own evaluation, relative to Σ‖R_i‖/d_i. The decomposition is
   // backward stable (the pole–residue form is exact for a model within about ε·cond(V)·‖A‖ of
-  // the given one, the accuracy of any H∞ algorithm), so its forward error, which near a lightly
+  // the given one, the accuracy of any H∞ algorithm; PoleResidueMethod::kInverseIteration checks
+  // the eigenvector residuals for that a posteriori), so its forward error, which near a lightly
   // damped peak grows like ‖A‖/|jω − λ_i| per term, enters only the consistency check of `attain`.
   const double eps = std::numeric_limits<double>::epsilon();
   const double kappa = 16.0 * double(n + 1) * eps;
@@ -309,9 +228,8 @@ bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& 
   // maximum of the pole–residue form; level: the larger of lb and the pole–residue values there,
   // which the bound must not exceed by more than the tolerance.
   double lb = sigma_d, w_peak = kInf, level = sigma_d;
-  std::optional<FrequencyResponseEvaluator> eval;  // built on first use (a Hessenberg reduction)
   auto attain = [&](double w, double g_modal) {
-    if (!eval) eval.emplace(sys);
+    if (!eval) eval.emplace(sys);  // built on first use (a Hessenberg reduction)
     const double g = SigmaMaxOf(eval->Evaluate(w));
     if (!std::isfinite(g) || std::fabs(g - g_modal) > forward_error(w)) {
       *why = "the pole-residue form and the state-space response differ at " + std::to_string(w) +
@@ -397,8 +315,12 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
   PoleResidue pr;
   std::string why_not_modal;
   bool modal = false;
+  // The state-space evaluator's Hessenberg form serves the decomposition of a dense A too.
+  std::optional<FrequencyResponseEvaluator> modal_eval;
   if (opt.method != HinfMethod::kHamiltonian && sys.states() > 0) {
-    modal = MakePoleResidue(sys, &pr);
+    if (DiagonalBlocks(sys.A).empty()) modal_eval.emplace(sys);
+    modal = MakePoleResidue(sys, modal_eval ? &*modal_eval : nullptr, &pr,
+                            PoleResidueMethod::kInverseIteration, opt.max_eigenvector_condition);
     if (!modal) why_not_modal = "the eigenvalue problem of A failed";
   }
   const Eigen::VectorXcd poles = modal ? pr.lambda : Poles(sys);
@@ -423,9 +345,9 @@ HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
     }
   }
 
-  if (modal && ModalNorm(sys, pr, opt, &res, &why_not_modal)) return res;
+  if (modal && ModalNorm(sys, pr, opt, modal_eval, &res, &why_not_modal)) return res;
 
-  FrequencyResponseEvaluator eval(sys);
+  const FrequencyResponseEvaluator eval = modal_eval ? *std::move(modal_eval) : FrequencyResponseEvaluator(sys);
   auto sigma = [&](double w) { return SigmaMaxOf(eval.Evaluate(w)); };
 
   // Initial lower bound: ω = ∞ (σ_max(D)), ω = 0, the peak frequency of every mode and a coarse
