@@ -55,29 +55,32 @@ bool QuasiTriangularEigenvalues(const Eigen::MatrixXd& T, Eigen::VectorXcd* lamb
 // amplifies the eigenvector direction by about 1/ε.
 class ShiftedHessenbergLU {
  public:
-  explicit ShiftedHessenbergLU(long n) : Ut_(n, n), l_(n), swapped_(n) {}
+  explicit ShiftedHessenbergLU(long n) : Ut_(n, n), l_(n), inv_pivot_(n), swapped_(n) {}
 
   void Factor(const Eigen::MatrixXd& H, Cd lambda, double small) {
     const long n = H.rows();
-    Ut_ = H.transpose().cast<Cd>();
+    for (long r = 0; r < n; ++r)  // Ut_(c, r) = H(r, c) − λδ_rc for c ≥ r − 1 (H is Hessenberg)
+      for (long c = std::max(r - 1, 0L); c < n; ++c) Ut_(c, r) = H(r, c);
     Ut_.diagonal().array() -= lambda;
     for (long k = 0; k + 1 < n; ++k) {
       // Row k of the working matrix is Ut_.col(k) from entry k on; its subdiagonal entry is Ut_(k, k + 1).
-      swapped_[k] = std::abs(Ut_(k, k + 1)) > std::abs(Ut_(k, k));
+      swapped_[k] = std::norm(Ut_(k, k + 1)) > std::norm(Ut_(k, k));
       if (swapped_[k]) Ut_.col(k).segment(k, n - k).swap(Ut_.col(k + 1).segment(k, n - k));
-      if (std::abs(Ut_(k, k)) < small) Ut_(k, k) = small;
-      l_[k] = Ut_(k, k + 1) / Ut_(k, k);
+      if (std::norm(Ut_(k, k)) < small * small) Ut_(k, k) = small;
+      inv_pivot_[k] = Reciprocal(Ut_(k, k));
+      l_[k] = Ut_(k, k + 1) * inv_pivot_[k];
       Ut_.col(k + 1).segment(k + 1, n - k - 1) -= l_[k] * Ut_.col(k).segment(k + 1, n - k - 1);
       Ut_(k, k + 1) = 0.0;
     }
-    if (std::abs(Ut_(n - 1, n - 1)) < small) Ut_(n - 1, n - 1) = small;
+    if (std::norm(Ut_(n - 1, n - 1)) < small * small) Ut_(n - 1, n - 1) = small;
+    inv_pivot_[n - 1] = Reciprocal(Ut_(n - 1, n - 1));
   }
   // x ← U⁻¹ x.
   void SolveU(Eigen::VectorXcd* x) const {
     const long n = x->size();
     for (long k = n - 1; k >= 0; --k) {
       const Cd s = Ut_.col(k).segment(k + 1, n - k - 1).cwiseProduct(x->segment(k + 1, n - k - 1)).sum();
-      (*x)[k] = ((*x)[k] - s) / Ut_(k, k);
+      (*x)[k] = ((*x)[k] - s) * inv_pivot_[k];
     }
   }
   // x ← (H − λI)⁻¹ x.
@@ -91,8 +94,11 @@ class ShiftedHessenbergLU {
   }
 
  private:
+  // 1/p without the library's scaled complex division (pivots are at least ε‖H‖_F, far from
+  // overflow and underflow).
+  static Cd Reciprocal(Cd p) { return std::conj(p) / std::norm(p); }
   Eigen::MatrixXcd Ut_;
-  Eigen::VectorXcd l_;
+  Eigen::VectorXcd l_, inv_pivot_;
   std::vector<char> swapped_;
 };
 
@@ -124,22 +130,41 @@ std::vector<std::pair<long, long>> DiagonalBlocks(const Eigen::MatrixXd& A) {
 }
 
 namespace {
-// Block-diagonal A (1×1 and 2×2 blocks): each 2×2 block by its own eigen-decomposition.
-bool PoleResidueOfBlocks(const StateSpace& s, const std::vector<std::pair<long, long>>& blocks,
-                         PoleResidue* pr);
-
-// Real modal form (Λ_r, P⁻¹B, CP, D) of `s` for a real invertible P with H P ≈ P Λ_r, Λ_r real
-// block diagonal, then the blocks; condition = the blocks' times the LU estimate of cond₁(P).
-bool PoleResidueOfRealModalForm(const Eigen::MatrixXd& P, const Eigen::MatrixXd& lambda_r,
+// Pole–residue form from a real pseudo-eigenvector matrix P with A P ≈ P Λ_r (both paths for a
+// dense A): λ_i real: column i of P; a pair λ_i = a + jb, λ_{i+1} = a − jb (b > 0): columns i,
+// i+1 hold Re x, Im x of the eigenvector x of λ_i, the block of Λ_r is [a b; −b a] with the
+// unitary eigenvector matrix [1 1; j −j]/√2 (condition 1). Residues from CP and P⁻¹B (one real
+// LU); condition = the LU estimate of cond₁(P). P is overwritten.
+bool PoleResidueOfRealModalForm(Eigen::MatrixXd& P, const Eigen::VectorXcd& lambda,
                                 const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                                 const Eigen::MatrixXd& D, PoleResidue* pr) {
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(P);
+  const long n = P.rows();
+  const Eigen::MatrixXd Cp = C * P;
+  const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>> lu(P);  // in place
   const double rc = lu.rcond();
   if (!(rc > 0)) return false;
-  const StateSpace real_modal{lambda_r, lu.solve(B), C * P, D};
-  const auto blocks = DiagonalBlocks(real_modal.A);
-  if (blocks.empty() || !PoleResidueOfBlocks(real_modal, blocks, pr)) return false;
-  pr->condition /= rc;
+  const Eigen::MatrixXd Pb = lu.solve(B);
+  if (!Pb.allFinite() || !Cp.allFinite()) return false;
+  pr->lambda = lambda;
+  pr->D = D.cast<Cd>();
+  pr->B.resize(n, B.cols());
+  pr->C.resize(C.rows(), n);
+  const double h = std::sqrt(0.5);
+  for (long i = 0; i < n; ++i) {
+    if (lambda[i].imag() == 0.0) {
+      pr->B.row(i) = Pb.row(i).cast<Cd>();
+      pr->C.col(i) = Cp.col(i).cast<Cd>();
+      continue;
+    }
+    if (!(lambda[i].imag() > 0 && i + 1 < n && lambda[i + 1] == std::conj(lambda[i]))) return false;
+    pr->C.col(i) = h * (Cp.col(i).cast<Cd>() + Cd(0.0, 1.0) * Cp.col(i + 1).cast<Cd>());
+    pr->B.row(i) = h * (Pb.row(i).cast<Cd>() - Cd(0.0, 1.0) * Pb.row(i + 1).cast<Cd>());
+    pr->C.col(i + 1) = pr->C.col(i).conjugate();
+    pr->B.row(i + 1) = pr->B.row(i).conjugate();
+    ++i;
+  }
+  pr->condition = 1.0 / rc;
+  Finish(pr);
   return true;
 }
 }  // namespace
@@ -158,49 +183,46 @@ bool PoleResidueByInverseIteration(const FrequencyResponseEvaluator& eval, const
   const Eigen::MatrixXd& H = eval.hessenberg();
   const long n = H.rows();
   if (n == 0) return false;
-  Eigen::RealSchur<Eigen::MatrixXd> schur;
-  schur.computeFromHessenberg(H, Eigen::MatrixXd(), /*computeU=*/false);
-  if (schur.info() != Eigen::Success) return false;
   Eigen::VectorXcd lambda;
-  if (!QuasiTriangularEigenvalues(schur.matrixT(), &lambda)) return false;
+  {
+    Eigen::RealSchur<Eigen::MatrixXd> schur;
+    schur.computeFromHessenberg(H, Eigen::MatrixXd(), /*computeU=*/false);
+    if (schur.info() != Eigen::Success) return false;
+    if (!QuasiTriangularEigenvalues(schur.matrixT(), &lambda)) return false;
+  }
 
   const double norm_h = H.norm();
   const double tau = 16.0 * double(n + 1) * kEps * norm_h;
   const double small = std::max(kEps * norm_h, std::numeric_limits<double>::min());
-  Eigen::MatrixXd P(n, n), lambda_r = Eigen::MatrixXd::Zero(n, n);
-  ShiftedHessenbergLU lu(n);
-  Eigen::VectorXcd x(n);
-  for (long i = 0; i < n; ++i) {
-    const Cd l = lambda[i];
-    const bool pair = l.imag() != 0.0;  // then lambda[i + 1] = conj(l), from the same 2×2 block
-    if (pair && !(i + 1 < n && lambda[i + 1] == std::conj(l) && l.imag() > 0)) return false;
-    lu.Factor(H, l, small);
-    x.setOnes();  // start vector: U⁻¹1 (hsein), then up to two more steps
-    lu.SolveU(&x);
-    double rx = kInf;
-    for (int step = 0; step < 3; ++step) {
-      const double nx = x.norm();
-      if (!(nx > 0 && std::isfinite(nx))) return false;
-      x /= nx;
-      rx = Residual(H, x, l, norm_h);
-      if (rx <= tau || step == 2) break;
-      lu.Solve(&x);
-    }
-    if (!(rx <= tau)) return false;
-    if (!pair) {
+  Eigen::MatrixXd P(n, n);
+  {
+    ShiftedHessenbergLU lu(n);
+    Eigen::VectorXcd x(n);
+    for (long i = 0; i < n; ++i) {
+      const Cd l = lambda[i];
+      const bool pair = l.imag() != 0.0;  // then lambda[i + 1] = conj(l), from the same 2×2 block
+      if (pair && !(i + 1 < n && lambda[i + 1] == std::conj(l) && l.imag() > 0)) return false;
+      lu.Factor(H, l, small);
+      x.setOnes();  // start vector: U⁻¹1 (hsein), then up to two more steps
+      lu.SolveU(&x);
+      double rx = kInf;
+      for (int step = 0; step < 3; ++step) {
+        const double nx = x.norm();
+        if (!(nx > 0 && std::isfinite(nx))) return false;
+        x /= nx;
+        rx = Residual(H, x, l, norm_h);
+        if (rx <= tau || step == 2) break;
+        lu.Solve(&x);
+      }
+      if (!(rx <= tau)) return false;
       P.col(i) = x.real();  // a real shift keeps the iteration real
-      lambda_r(i, i) = l.real();
-      continue;
+      if (!pair) continue;
+      // H [Re x, Im x] = [Re x, Im x] [a b; −b a] for λ = a + jb.
+      P.col(i + 1) = x.imag();
+      ++i;
     }
-    // H [Re x, Im x] = [Re x, Im x] [a b; −b a] for λ = a + jb.
-    P.col(i) = x.real();
-    P.col(i + 1) = x.imag();
-    lambda_r(i, i) = lambda_r(i + 1, i + 1) = l.real();
-    lambda_r(i, i + 1) = l.imag();
-    lambda_r(i + 1, i) = -l.imag();
-    ++i;
   }
-  return PoleResidueOfRealModalForm(P, lambda_r, eval.transformed_b(), eval.transformed_c(), D, pr);
+  return PoleResidueOfRealModalForm(P, lambda, eval.transformed_b(), eval.transformed_c(), D, pr);
 }
 
 namespace {
@@ -243,10 +265,11 @@ bool MakePoleResidue(const StateSpace& s, const FrequencyResponseEvaluator* eval
       PoleResidueByInverseIteration(*eval, s.D, pr) && pr->condition <= max_condition)
     return true;
   // Real modal form first (A P = P Λ_r with Λ_r real block diagonal: real LU instead of a
-  // complex one, a third of the cost), then the blocks as above.
+  // complex one, a third of the cost).
   Eigen::EigenSolver<Eigen::MatrixXd> es(s.A, true);
   if (es.info() != Eigen::Success) return false;
-  return PoleResidueOfRealModalForm(es.pseudoEigenvectors(), es.pseudoEigenvalueMatrix(), s.B, s.C, s.D, pr);
+  Eigen::MatrixXd P = es.pseudoEigenvectors();
+  return PoleResidueOfRealModalForm(P, es.eigenvalues(), s.B, s.C, s.D, pr);
 }
 
 }  // namespace ew::lti

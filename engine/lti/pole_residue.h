@@ -16,8 +16,9 @@ struct PoleResidue {
   Eigen::MatrixXcd B;     // n × m, row i is b_iᵀ
   Eigen::MatrixXcd D;     // p × m
   Eigen::VectorXd rnorm;  // ‖c_i‖ ‖b_iᵀ‖ = ‖R_i‖₂ of the rank-one residue R_i = c_i b_iᵀ
-  /// Estimate of the condition number of the eigenvector basis (LU estimate of cond₁ of the real
-  /// pseudo-eigenvector matrix times the largest of its 2×2 blocks' cond₂).
+  /// Estimate of the condition number of the eigenvector basis: for a block-diagonal A the
+  /// largest cond₂ of the 2×2 blocks' eigenvector matrices, for a dense A the LU estimate of cond₁
+  /// of the real pseudo-eigenvector matrix (its 2×2 blocks [a b; −b a] have unitary ones).
   double condition = 1.0;
   bool siso = false;      // then r holds the residues c_i b_i and d0 = D
   Eigen::VectorXcd r;
