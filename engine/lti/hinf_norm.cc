@@ -258,7 +258,10 @@ bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& 
     const double w0 = pr.lambda[i].imag(), decay = std::fabs(pr.lambda[i].real());
     if (!(w0 > 0 && w0 < omega)) continue;
     cuts.push_back(w0);
-    for (double k = 1.0; k < 300.0 && k * decay < w0; k *= 3.0) {
+    double gap = kInf;  // to the nearest other modal frequency: beyond half of it that mode's cuts take over
+    for (long j = 0; j < n; ++j)
+      if (j != i && pr.lambda[j].imag() > 0) gap = std::min(gap, std::fabs(pr.lambda[j].imag() - w0));
+    for (double k = 1.0; k < 300.0 && k * decay < w0 && k * decay < 0.5 * gap; k *= 3.0) {
       cuts.push_back(w0 - k * decay);
       if (w0 + k * decay < omega) cuts.push_back(w0 + k * decay);
     }
