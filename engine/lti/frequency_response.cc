@@ -14,11 +14,14 @@ FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : 
     Ct_.resize(sys.outputs(), 0);
     return;
   }
-  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(sys.A);
+  // The balanced realization (lti::Balanced, exact): unbalanced, the resolvent of a structural
+  // model with ω² ~ 1e8 beside a rigid-body mode lost about 1e-6 relative accuracy.
+  const StateSpace b = Balanced(sys);
+  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(b.A);
   H_ = hd.matrixH();
   // Q as the Householder sequence, O(n²) per column of B and row of C, not formed (O(n³)).
-  Bt_ = hd.matrixQ().transpose() * sys.B;
-  Ct_ = sys.C * hd.matrixQ();
+  Bt_ = hd.matrixQ().transpose() * b.B;
+  Ct_ = b.C * hd.matrixQ();
 }
 
 Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {

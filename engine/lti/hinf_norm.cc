@@ -311,9 +311,14 @@ bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& 
 }
 }  // namespace
 
-HinfResult HinfNorm(const StateSpace& sys, const HinfOptions& opt) {
-  sys.Validate("sys");
+HinfResult HinfNorm(const StateSpace& input, const HinfOptions& opt) {
+  input.Validate("sys");
   if (std::string e = opt.Check(); !e.empty()) throw InputError("options." + e.substr(0, e.find(':')), e.substr(e.find(':') + 2));
+  // Everything below works on the balanced realization (the same transfer function exactly):
+  // unbalanced, a structural loop with ω² ~ 1e8 beside a rigid-body mode had its Hamiltonian
+  // eigenvalues off the axis by more than the test's tolerance, and the test missed a peak of
+  // ‖Wp S‖ = 1.055 at 13 354 rad/s, reporting 0.974 (the block with a hole, Hy = 40 %).
+  const StateSpace sys = Balanced(input);
   HinfResult res;
   PoleResidue pr;
   std::string why_not_modal;

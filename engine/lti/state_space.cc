@@ -48,9 +48,45 @@ StateSpace StateSpace::Channel(long out, long in) const {
   return StateSpace{A, B.col(in), C.row(out), D.block(out, in, 1, 1)};
 }
 
+StateSpace Balanced(const StateSpace& sys) {
+  StateSpace b = sys;
+  const long n = sys.states();
+  if (n < 2) return b;
+  constexpr double kRadix = 2.0, kRadix2 = kRadix * kRadix;
+  Eigen::VectorXd t = Eigen::VectorXd::Ones(n);
+  for (int sweep = 0, done = 0; !done && sweep < 100; ++sweep) {
+    done = 1;
+    for (long i = 0; i < n; ++i) {
+      double c = 0.0, r = 0.0;
+      for (long j = 0; j < n; ++j) {
+        if (j == i) continue;
+        c += std::fabs(b.A(j, i));
+        r += std::fabs(b.A(i, j));
+      }
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0, g = r / kRadix;
+      while (c < g && f < 1e150) f *= kRadix, c *= kRadix2;
+      g = r * kRadix;
+      while (c > g && f > 1e-150) f /= kRadix, c /= kRadix2;
+      if ((c + r) / f < 0.95 * s) {
+        done = 0;
+        b.A.row(i) /= f;
+        b.A.col(i) *= f;
+        t[i] *= f;
+      }
+    }
+  }
+  for (long i = 0; i < n; ++i) {
+    b.B.row(i) /= t[i];
+    b.C.col(i) *= t[i];
+  }
+  return b;
+}
+
 Eigen::VectorXcd Poles(const StateSpace& sys) {
   if (sys.states() == 0) return Eigen::VectorXcd();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(sys.A, /*computeEigenvectors=*/false);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(Balanced(sys).A, /*computeEigenvectors=*/false);
   Eigen::VectorXcd p = es.eigenvalues();
   std::vector<std::complex<double>> v(p.data(), p.data() + p.size());
   std::sort(v.begin(), v.end(), [](auto a, auto b) {

@@ -27,7 +27,16 @@ struct StateSpace {
 };
 
 /// Eigenvalues of A (poles of the model), sorted by increasing |λ| then by imaginary part.
+/// Computed on the balanced A (Balanced below).
 Eigen::VectorXcd Poles(const StateSpace& sys);
+
+/// The same model in balanced coordinates: x = T x̃ with T diagonal, powers of 2, chosen so that
+/// the off-diagonal row and column 1-norms of T⁻¹AT agree within a factor 2 (Parlett–Reinsch, the
+/// scaling step of LAPACK's gebal); B → T⁻¹B, C → CT. The transfer function is the same to the
+/// last bit (scaling by powers of 2 is exact). Structural models mix entries of ω² ~ 1e9 with
+/// ones: balanced, their eigenvalues and Hamiltonian tests are accurate to rounding relative to
+/// |λ| instead of to ‖A‖.
+StateSpace Balanced(const StateSpace& sys);
 
 /// Natural frequency |λ| and damping ratio −Re(λ)/|λ| of a pole (ζ = 1 for λ = 0 by convention,
 /// because a pole at the origin does not ring).

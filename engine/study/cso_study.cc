@@ -14,7 +14,7 @@
 // order, ordering, scaling, underdetermined}, true_model {p, starts, omega_b0, max_iterations},
 // pdss_model {starts, omega_b0, max_iterations}, integrated {starts, omega_b0, max_iterations},
 // nested {omega_b0, step0, delta, max_iterations, max_line_iterations}, exchange {w_min, w_max,
-// initial_frequencies, max_exchange_rounds, hinf_tolerance}, solver, seed, methods.
+// initial_frequencies, max_exchange_rounds, hinf_tolerance}, solver, seed, methods, mesh.
 #include <algorithm>
 #include <cmath>
 
@@ -41,11 +41,23 @@ struct Method {
 };
 
 struct CsoSettings {
+  int nx = 0, ny = 0;  // block_with_hole: the study's mesh (0: the model's)
   std::string parameter = "m";
   long input = 0, output = 0;
   cso::PdssFamilyOptions pdss;
   std::vector<Method> methods;
 };
+
+// The structural model the study optimizes (the mesh setting applied).
+io::StructuralModel StudyModel(const io::Project& p, const CsoSettings& w) {
+  io::StructuralModel m = *p.model.structure;
+  if (w.nx) {
+    auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
+    spec.nx = w.nx;
+    spec.ny = w.ny;
+  }
+  return m;
+}
 
 cso::Interval ReadInterval(const io::JsonReader& r) {
   const Eigen::VectorXd v = r.Vector(2);
@@ -70,11 +82,19 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
                      "model type \"" + p.model.type + "\"");
-  const io::StructuralModel& model = *p.model.structure;
   s.RejectUnknownKeys({"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
                        "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
-                       "seed", "methods"});
+                       "seed", "methods", "mesh"});
   CsoSettings w;
+  if (auto v = s.Optional("mesh")) {
+    if (p.model.type != "block_with_hole") v->Fail("no mesh (the model is not a block_with_hole)");
+    const Eigen::VectorXd m = v->Vector(2);
+    w.nx = (int)m[0];
+    w.ny = (int)m[1];
+    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
+      v->Fail("[nx, ny] with odd integers >= 3");
+  }
+  const io::StructuralModel model = StudyModel(p, w);
   if (auto v = s.Optional("parameter")) {
     w.parameter = v->String();
     if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
@@ -278,7 +298,7 @@ std::string MemoKey(const io::Project& p, const CsoSettings& w) {
       if (q.contains("name") && q["name"] == w.parameter) q.erase("value");
   if (m.contains("block")) m["block"].erase(w.parameter);
   // The settings as read (defaults filled in), so that spelling out a default is the same key.
-  std::string k = m.dump() + "|" + w.parameter + "|" + std::to_string(w.input) + "," +
+  std::string k = m.dump() + "|mesh=" + std::to_string(w.nx) + "x" + std::to_string(w.ny) + "|" + w.parameter + "|" + std::to_string(w.input) + "," +
                   std::to_string(w.output) + "|pdss:" + std::to_string(w.pdss.order) + "," + std::to_string(w.pdss.local.modes) + "," +
                   std::to_string((int)w.pdss.local.order) + "," + std::to_string((int)w.pdss.local.scaling) +
                   "," + std::to_string((int)w.pdss.fit.underdetermined);
@@ -316,7 +336,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
 
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
                     const RunControl& control) {
-  const io::StructuralModel& model = *p.model.structure;
+  const io::StructuralModel model = StudyModel(p, w);
   StudyResult r;
   control.Report(0.0, "plant families");
   const cso::PlantFamily truth = cso::TrueModelFamily(model, w.parameter, w.output, w.input);
@@ -527,7 +547,7 @@ StudyType CsoStudyType() {
   t.figures = {"sensitivity", "open_loop", "line_search"};
   t.settings_keys = {"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
                      "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
-                     "seed", "methods"};
+                     "seed", "methods", "mesh"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   return t;

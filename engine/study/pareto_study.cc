@@ -26,7 +26,7 @@
 // "integrated"), nested {lambda, step0, delta, starts, max_iterations, max_line_iterations},
 // integrated {starts, max_iterations}, pdss {samples, order, modes, scaling, underdetermined},
 // orderings (["shape"], ["shape", "frequency"]), true_model {values}, alpha {values, grid
-// {from, to, count}}, contour_alpha, fixed_controller {Kp, omega_c, omega_b, values}, exchange
+// {from, to, count}}, contour_alpha, fixed_controller {at | Kp, omega_c, omega_b; values}, exchange
 // {w_min, w_max, initial_frequencies, max_exchange_rounds, hinf_tolerance}, solver, seed,
 // threads, mesh [nx, ny].
 #include <algorithm>
@@ -48,6 +48,7 @@ namespace {
 
 struct FixedController {
   bool enabled = false;
+  double at = std::nan("");  // a value of the front whose optimum gives Kp, ωc, ωb
   double kp = 0.0, omega_c = 0.0, omega_b = 0.0;
   std::vector<double> values;
 };
@@ -311,11 +312,22 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   }
   if (auto v = s.Optional("contour_alpha")) w.contour_alpha = v->NonNegativeNumber();
   if (auto f = s.Optional("fixed_controller")) {
-    f->RejectUnknownKeys({"Kp", "omega_c", "omega_b", "values"});
+    f->RejectUnknownKeys({"at", "Kp", "omega_c", "omega_b", "values"});
     w.fixed.enabled = true;
-    w.fixed.kp = f->Required("Kp").PositiveNumber();
-    w.fixed.omega_c = f->Required("omega_c").PositiveNumber();
-    w.fixed.omega_b = f->Required("omega_b").PositiveNumber();
+    if (auto at = f->Optional("at")) {
+      // The optimum of the front at this value (§6-7: "based on the controlled-structure with
+      // m ≈ 605 kg"): Kp, ωc and the ωb of Wp.
+      if (f->Has("Kp") || f->Has("omega_c") || f->Has("omega_b"))
+        at->Fail("either `at` (a value of the front) or Kp, omega_c, omega_b, not both");
+      w.fixed.at = at->Number();
+      if (std::none_of(w.front.values.begin(), w.front.values.end(),
+                       [&](double v) { return std::abs(v - w.fixed.at) < 1e-9; }))
+        at->Fail("one of the front's values");
+    } else {
+      w.fixed.kp = f->Required("Kp").PositiveNumber();
+      w.fixed.omega_c = f->Required("omega_c").PositiveNumber();
+      w.fixed.omega_b = f->Required("omega_b").PositiveNumber();
+    }
     w.fixed.values = read_points(f->Required("values"), 50);
   }
   return w;
@@ -742,21 +754,35 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
     InspectOptimum(fronts[0].family, fronts[0].result.points[fronts[0].result.best], o, w.parameter, r);
 
   // §6-7, figure 6-15: one controller on several structures.
-  if (w.fixed.enabled && !fronts.empty()) {
-    const lti::LeadRollOffController C(w.fixed.kp, w.fixed.omega_c);
-    const lti::PerformanceWeight Wp(w.fixed.omega_b, o.A, o.M);
+  FixedController fixed = w.fixed;
+  if (fixed.enabled && !std::isnan(fixed.at) && !fronts.empty()) {
+    fixed.enabled = false;
+    for (const auto& pt : fronts[0].result.points)
+      if (std::abs(pt.p - fixed.at) < 1e-9 && pt.ok()) {
+        fixed.kp = pt.result.x.kp;
+        fixed.omega_c = pt.result.x.omega_c;
+        fixed.omega_b = pt.result.x.omega_b;
+        fixed.enabled = true;
+      }
+    if (!fixed.enabled)
+      r.log.push_back("fixed controller: the front has no feasible design at " + w.parameter + " = " + Tag(fixed.at));
+  }
+  if (fixed.enabled && !fronts.empty()) {
+    const FixedController& w_fixed = fixed;
+    const lti::LeadRollOffController C(w_fixed.kp, w_fixed.omega_c);
+    const lti::PerformanceWeight Wp(w_fixed.omega_b, o.A, o.M);
     Figure sf;
     sf.name = "fixed_controller";
-    sf.title = "One controller (Kp = " + Tag(w.fixed.kp) + ", omega_c = " + Tag(w.fixed.omega_c) +
-               ") on several structures: |S| and the bound 1/|Wp| (omega_b = " + Tag(w.fixed.omega_b) + ")";
+    sf.title = "One controller (Kp = " + Tag(w_fixed.kp) + ", omega_c = " + Tag(w_fixed.omega_c) +
+               ") on several structures: |S| and the bound 1/|Wp| (omega_b = " + Tag(w_fixed.omega_b) + ")";
     Panel sp;
     sp.x_label = "frequency [rad/s]";
     sp.y_label = "|S|";
     sp.x_scale = AxisScale::kLog10;
     sp.y_scale = AxisScale::kLog10;
     std::vector<double> bw, bv;
-    for (double v : w.fixed.values) {
-      const cso::DesignPoint d{v, w.fixed.kp, w.fixed.omega_c, w.fixed.omega_b};
+    for (double v : w_fixed.values) {
+      const cso::DesignPoint d{v, w_fixed.kp, w_fixed.omega_c, w_fixed.omega_b};
       const cso::CsoCheck c = cso::CheckDesign(fronts[0].family, d, o.A, o.M);
       if (c.evaluated) r.Set("fixed_hinf_" + Tag(v), c.hinf_norm);
       const SensitivityCurve sc = SensitivityOf(fronts[0].family.plant(v), C, Wp, 1e2, 1e6);

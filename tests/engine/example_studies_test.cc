@@ -74,7 +74,9 @@ TEST(ExampleStudies, BottomSensorBlockOnACoarseMesh) {
   doc["model"]["block"]["nx"] = 21;
   doc["model"]["block"]["ny"] = 201;
   io::Project p = io::ParseProject(doc.dump(), "coarse block, bottom sensor");
-  ASSERT_EQ(p.studies.size(), 1u);
+  // modal and pareto (which keeps the full mesh of its `mesh` setting, so it still reads here).
+  ASSERT_EQ(p.studies.size(), 2u);
+  EXPECT_EQ(p.studies[1].type, "pareto");
   const StudySpec& spec = *p.FindStudy("modal");
   StudyResult modal = RunStudy(p, spec, {});
   ASSERT_EQ(modal.status, StudyStatus::kOk) << modal.message;

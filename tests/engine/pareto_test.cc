@@ -118,11 +118,14 @@ TEST(ParetoBlock, TopRightSensorReproducesTable64AndFigure66) {
   EXPECT_NEAR(f.points[a[1].index].mass, 623.0, 2.0);
   EXPECT_NEAR(f.points[a[2].index].mass, 435.0, 1.0);
 
-  // §6-7, figure 6-15: the controller of Hy = 40 % on Hy = 40 % and on Hy = 30 %.
-  const cso::DesignPoint c40{40, 1.83e9, 3.57e3, 1400};
+  // §6-7, figure 6-15: the optimum of Hy = 40 % (the thesis: Kp = 1.83e9, ωc = 3570 rad/s) on
+  // Hy = 30 %: the constraint is violated.
+  const cso::DesignPoint c40 = At(f, 40)->result.x;
+  EXPECT_NEAR(c40.kp, 1.83e9, 0.1 * 1.83e9);
+  EXPECT_NEAR(c40.omega_c, 3570, 0.03 * 3570);
   cso::DesignPoint c30 = c40;
   c30.p = 30;
-  EXPECT_LT(cso::CheckDesign(pdss, c40).hinf_norm, 1.0);
+  EXPECT_LE(cso::CheckDesign(pdss, c40).hinf_norm, 1.0 + 1e-12);
   EXPECT_GT(cso::CheckDesign(pdss, c30).hinf_norm, 1.0);
 }
 
