@@ -25,6 +25,7 @@
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
 #include "study/registry.h"
+#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -48,21 +49,8 @@ struct CsoSettings {
   std::vector<Method> methods;
 };
 
-// The structural model the study optimizes (the mesh setting applied).
 io::StructuralModel StudyModel(const io::Project& p, const CsoSettings& w) {
-  io::StructuralModel m = *p.model.structure;
-  if (w.nx) {
-    auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
-    spec.nx = w.nx;
-    spec.ny = w.ny;
-  }
-  return m;
-}
-
-cso::Interval ReadInterval(const io::JsonReader& r) {
-  const Eigen::VectorXd v = r.Vector(2);
-  if (!(v[1] > v[0])) r.Fail("[lower, upper] with lower < upper");
-  return {v[0], v[1]};
+  return StructuralModelOnMesh(p, w.nx, w.ny);
 }
 
 // Throws the engine's option error at the JSON path of the settings that hold it.
@@ -86,14 +74,7 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
                        "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
                        "seed", "methods", "mesh"});
   CsoSettings w;
-  if (auto v = s.Optional("mesh")) {
-    if (p.model.type != "block_with_hole") v->Fail("no mesh (the model is not a block_with_hole)");
-    const Eigen::VectorXd m = v->Vector(2);
-    w.nx = (int)m[0];
-    w.ny = (int)m[1];
-    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
-      v->Fail("[nx, ny] with odd integers >= 3");
-  }
+  ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
   if (auto v = s.Optional("parameter")) {
     w.parameter = v->String();
@@ -109,13 +90,7 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   // The study's backend by default: NLopt SLSQP, the browser's backend, natively too (the same
   // optima as Ipopt, about 30 times faster on this small problem; docs/validation_notes).
   base.solver = "NLopt SLSQP";
-  if (auto b = s.Optional("bounds")) {
-    b->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
-    if (auto v = b->Optional(w.parameter)) base.p = ReadInterval(*v);
-    if (auto v = b->Optional("Kp")) base.kp = ReadInterval(*v);
-    if (auto v = b->Optional("omega_c")) base.omega_c = ReadInterval(*v);
-    if (auto v = b->Optional("omega_b")) base.omega_b = ReadInterval(*v);
-  }
+  ReadCsoCommon(s, w.parameter, base);
   if (auto st = s.Optional("start")) {
     st->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
     if (auto v = st->Optional(w.parameter)) base.start.p = v->Number();
@@ -124,30 +99,6 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
     if (auto v = st->Optional("omega_b")) base.start.omega_b = v->PositiveNumber();
   }
   if (auto v = s.Optional("alpha")) base.alpha = v->NonNegativeNumber();
-  if (auto wt = s.Optional("weight")) {
-    wt->RejectUnknownKeys({"A", "M"});
-    if (auto v = wt->Optional("A")) base.A = v->PositiveNumber();
-    if (auto v = wt->Optional("M")) base.M = v->PositiveNumber();
-  }
-  if (auto ex = s.Optional("exchange")) {
-    ex->RejectUnknownKeys({"w_min", "w_max", "initial_frequencies", "max_exchange_rounds", "hinf_tolerance"});
-    if (auto v = ex->Optional("w_min")) base.w_min = v->PositiveNumber();
-    if (auto v = ex->Optional("w_max")) base.w_max = v->PositiveNumber();
-    if (auto v = ex->Optional("initial_frequencies")) base.initial_frequencies = (int)v->IntegerInRange(2, 10000);
-    if (auto v = ex->Optional("max_exchange_rounds")) base.max_exchange_rounds = (int)v->IntegerInRange(1, 1000);
-    if (auto v = ex->Optional("hinf_tolerance")) base.hinf_tolerance = v->PositiveNumber();
-  }
-  if (auto v = s.Optional("solver")) {
-    base.solver = v->String();
-    std::vector<std::string> names = {"auto"};
-    for (const auto& b : optim::AllSolvers()) names.push_back(b->name());
-    if (std::find(names.begin(), names.end(), base.solver) == names.end()) {
-      std::string l;
-      for (const auto& n : names) l += (l.empty() ? "\"" : ", \"") + n + "\"";
-      v->Fail("one of " + l);
-    }
-  }
-  if (auto v = s.Optional("seed")) base.seed = (std::uint64_t)v->IntegerInRange(0, 1LL << 53);
   CheckOptions(s, base, "all");
 
   // PDSS model of the structure (thesis A chapter 4; the `pdss` study's fit).
@@ -155,33 +106,7 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   w.pdss.local.scaling = pdss::ModeScaling::kFirstEntry;
   w.pdss.fit.underdetermined = pdss::Underdetermined::kBasic;
   w.pdss.threads = 1;
-  if (auto q = s.Optional("pdss")) {
-    q->RejectUnknownKeys({"samples", "order", "modes", "ordering", "scaling", "underdetermined"});
-    if (auto v = q->Optional("modes")) w.pdss.local.modes = (int)v->IntegerInRange(1, model.modal.solver.num_modes);
-    if (auto v = q->Optional("samples")) {
-      const Eigen::VectorXd x = v->Vector();
-      if (x.size() < 2) v->Fail("at least 2 sample values");
-      for (long k = 0; k < x.size(); ++k) {
-        if (k > 0 && !(x[k] > x[k - 1])) v->At(k).Fail("a value larger than the previous one");
-        pdss::CheckParameterPoint(model, {w.parameter}, Eigen::VectorXd::Constant(1, x[k]),
-                                  v->path() + "[" + std::to_string(k) + "]");
-      }
-      w.pdss.samples.assign(x.data(), x.data() + x.size());
-    }
-    if (auto v = q->Optional("order")) w.pdss.order = (int)v->IntegerInRange(0, 8);
-    if (auto v = q->Optional("ordering"))
-      w.pdss.local.order = v->OneOf({"frequency", "shape"}) == std::string("shape")
-                               ? pdss::ModeOrder::kShape : pdss::ModeOrder::kFrequency;
-    if (auto v = q->Optional("scaling"))
-      w.pdss.local.scaling = v->OneOf({"mass", "first_entry"}) == std::string("mass")
-                                 ? pdss::ModeScaling::kMass : pdss::ModeScaling::kFirstEntry;
-    if (auto v = q->Optional("underdetermined")) {
-      const std::string u = v->OneOf({"minimum_norm", "minimum_norm_scaled", "basic"});
-      w.pdss.fit.underdetermined = u == "basic" ? pdss::Underdetermined::kBasic
-                                   : u == "minimum_norm" ? pdss::Underdetermined::kMinimumNorm
-                                                         : pdss::Underdetermined::kMinimumNormScaled;
-    }
-  }
+  if (auto q = s.Optional("pdss")) ReadPdssFamily(*q, model, w.parameter, true, w.pdss);
 
   std::vector<std::string> selected = kMethods;
   if (auto v = s.Optional("methods")) {

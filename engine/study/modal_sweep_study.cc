@@ -6,6 +6,7 @@
 
 #include "modal/block_sweep.h"
 #include "study/registry.h"
+#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -30,13 +31,7 @@ SweepSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (auto v = s.Optional("keep_modes")) w.keep_modes = (int)v->IntegerInRange(1, 50);
   if (auto v = s.Optional("track_modes")) w.track_modes = (int)v->IntegerInRange(1, 60);
   if (w.track_modes < w.keep_modes) s.Required("track_modes").Fail("at least keep_modes");
-  if (auto v = s.Optional("mesh")) {
-    Eigen::VectorXd m = v->Vector(2);
-    w.nx = (int)m[0];
-    w.ny = (int)m[1];
-    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
-      v->Fail("[nx, ny] with odd integers >= 3");
-  }
+  ReadBlockMesh(p, s, &w.nx, &w.ny);
   return w;
 }
 

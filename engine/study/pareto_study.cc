@@ -31,6 +31,7 @@
 // threads, mesh [nx, ny].
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "cso/pareto.h"
@@ -41,6 +42,7 @@
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
 #include "study/registry.h"
+#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -79,12 +81,6 @@ std::string OptName(const std::string& parameter) {
   return parameter == "Hy_percent" ? "Hy_opt_percent" : parameter + "_opt";
 }
 
-cso::Interval ReadInterval(const io::JsonReader& r) {
-  const Eigen::VectorXd v = r.Vector(2);
-  if (!(v[1] > v[0])) r.Fail("[lower, upper] with lower < upper");
-  return {v[0], v[1]};
-}
-
 // A list of values or {from, to, step}.
 std::vector<double> ReadValues(const io::JsonReader& r, size_t max_count) {
   std::vector<double> out;
@@ -110,13 +106,7 @@ std::vector<double> ReadValues(const io::JsonReader& r, size_t max_count) {
 }
 
 io::StructuralModel StudyModel(const io::Project& p, const ParetoSettings& w) {
-  io::StructuralModel m = *p.model.structure;
-  if (w.nx) {
-    auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
-    spec.nx = w.nx;
-    spec.ny = w.ny;
-  }
-  return m;
+  return StructuralModelOnMesh(p, w.nx, w.ny);
 }
 
 ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
@@ -127,14 +117,7 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
                        "integrated", "pdss", "orderings", "true_model", "alpha", "contour_alpha",
                        "fixed_controller", "exchange", "solver", "seed", "threads", "mesh"});
   ParetoSettings w;
-  if (auto v = s.Optional("mesh")) {
-    if (p.model.type != "block_with_hole") v->Fail("no mesh (the model is not a block_with_hole)");
-    const Eigen::VectorXd m = v->Vector(2);
-    w.nx = (int)m[0];
-    w.ny = (int)m[1];
-    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
-      v->Fail("[nx, ny] with odd integers >= 3");
-  }
+  ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
   if (p.model.type != "block_with_hole") w.parameter = "m";
   if (auto v = s.Optional("parameter")) w.parameter = v->String();
@@ -155,23 +138,12 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   o.max_iterations = 100;
   o.w_min = 10;
   o.w_max = 1e6;
-  if (auto b = s.Optional("bounds")) {
-    b->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
-    if (auto v = b->Optional(w.parameter)) o.p = ReadInterval(*v);
-    if (auto v = b->Optional("Kp")) o.kp = ReadInterval(*v);
-    if (auto v = b->Optional("omega_c")) o.omega_c = ReadInterval(*v);
-    if (auto v = b->Optional("omega_b")) o.omega_b = ReadInterval(*v);
-  }
+  ReadCsoCommon(s, w.parameter, o);
   if (auto st = s.Optional("start")) {
     st->RejectUnknownKeys({"Kp", "omega_c", "omega_b"});
     if (auto v = st->Optional("Kp")) o.start.kp = v->PositiveNumber();
     if (auto v = st->Optional("omega_c")) o.start.omega_c = v->PositiveNumber();
     if (auto v = st->Optional("omega_b")) o.start.omega_b = v->PositiveNumber();
-  }
-  if (auto wt = s.Optional("weight")) {
-    wt->RejectUnknownKeys({"A", "M"});
-    if (auto v = wt->Optional("A")) o.A = v->PositiveNumber();
-    if (auto v = wt->Optional("M")) o.M = v->PositiveNumber();
   }
   if (auto v = s.Optional("method")) w.front.nested = v->OneOf({"nested", "integrated"}) == std::string("nested");
   if (auto n = s.Optional("nested")) {
@@ -195,25 +167,6 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
       if (auto v = n->Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
     }
   }
-  if (auto ex = s.Optional("exchange")) {
-    ex->RejectUnknownKeys({"w_min", "w_max", "initial_frequencies", "max_exchange_rounds", "hinf_tolerance"});
-    if (auto v = ex->Optional("w_min")) o.w_min = v->PositiveNumber();
-    if (auto v = ex->Optional("w_max")) o.w_max = v->PositiveNumber();
-    if (auto v = ex->Optional("initial_frequencies")) o.initial_frequencies = (int)v->IntegerInRange(2, 10000);
-    if (auto v = ex->Optional("max_exchange_rounds")) o.max_exchange_rounds = (int)v->IntegerInRange(1, 1000);
-    if (auto v = ex->Optional("hinf_tolerance")) o.hinf_tolerance = v->PositiveNumber();
-  }
-  if (auto v = s.Optional("solver")) {
-    o.solver = v->String();
-    std::vector<std::string> names = {"auto"};
-    for (const auto& b : optim::AllSolvers()) names.push_back(b->name());
-    if (std::find(names.begin(), names.end(), o.solver) == names.end()) {
-      std::string l;
-      for (const auto& n : names) l += (l.empty() ? "\"" : ", \"") + n + "\"";
-      v->Fail("one of " + l);
-    }
-  }
-  if (auto v = s.Optional("seed")) o.seed = (std::uint64_t)v->IntegerInRange(0, 1LL << 53);
   if (auto v = s.Optional("threads")) w.front.threads = (int)v->IntegerInRange(1, 64);
   w.pdss.threads = w.front.threads;
 
@@ -252,29 +205,7 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
                       o.p.lower + 2 * (o.p.upper - o.p.lower) / 3, o.p.upper};
     w.pdss.local.modes = 0;
   }
-  if (auto q = s.Optional("pdss")) {
-    q->RejectUnknownKeys({"samples", "order", "modes", "scaling", "underdetermined"});
-    if (auto v = q->Optional("samples")) {
-      const Eigen::VectorXd x = v->Vector();
-      if (x.size() < 2) v->Fail("at least 2 sample values");
-      for (long k = 0; k < x.size(); ++k) {
-        if (k > 0 && !(x[k] > x[k - 1])) v->At(k).Fail("a value larger than the previous one");
-        check_point(x[k], v->path() + "[" + std::to_string(k) + "]");
-      }
-      w.pdss.samples.assign(x.data(), x.data() + x.size());
-    }
-    if (auto v = q->Optional("order")) w.pdss.order = (int)v->IntegerInRange(0, 8);
-    if (auto v = q->Optional("modes")) w.pdss.local.modes = (int)v->IntegerInRange(1, model.modal.solver.num_modes);
-    if (auto v = q->Optional("scaling"))
-      w.pdss.local.scaling = v->OneOf({"mass", "first_entry"}) == std::string("mass")
-                                 ? pdss::ModeScaling::kMass : pdss::ModeScaling::kFirstEntry;
-    if (auto v = q->Optional("underdetermined")) {
-      const std::string u = v->OneOf({"minimum_norm", "minimum_norm_scaled", "basic"});
-      w.pdss.fit.underdetermined = u == "basic" ? pdss::Underdetermined::kBasic
-                                   : u == "minimum_norm" ? pdss::Underdetermined::kMinimumNorm
-                                                         : pdss::Underdetermined::kMinimumNormScaled;
-    }
-  }
+  if (auto q = s.Optional("pdss")) ReadPdssFamily(*q, model, w.parameter, false, w.pdss);
   if (auto v = s.Optional("orderings")) {
     w.orderings.clear();
     for (size_t k = 0; k < v->ArraySize(); ++k) {
@@ -773,8 +704,10 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
     const lti::PerformanceWeight Wp(w_fixed.omega_b, o.A, o.M);
     Figure sf;
     sf.name = "fixed_controller";
-    sf.title = "One controller (Kp = " + Tag(w_fixed.kp) + ", omega_c = " + Tag(w_fixed.omega_c) +
-               ") on several structures: |S| and the bound 1/|Wp| (omega_b = " + Tag(w_fixed.omega_b) + ")";
+    char head[200];
+    std::snprintf(head, sizeof head, "One controller (Kp = %.4g, omega_c = %.4g rad/s) on several structures: "
+                  "|S| and the bound 1/|Wp| (omega_b = %.5g rad/s)", w_fixed.kp, w_fixed.omega_c, w_fixed.omega_b);
+    sf.title = head;
     Panel sp;
     sp.x_label = "frequency [rad/s]";
     sp.y_label = "|S|";

@@ -31,6 +31,7 @@
 #include "pdss/sampling.h"
 #include "pdss/validation.h"
 #include "study/registry.h"
+#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -55,13 +56,7 @@ struct PdssSettings {
 
 // The structural model the study samples (the mesh setting applied).
 io::StructuralModel StudyModel(const io::Project& p, const PdssSettings& w) {
-  io::StructuralModel m = *p.model.structure;
-  if (w.nx) {
-    auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
-    spec.nx = w.nx;
-    spec.ny = w.ny;
-  }
-  return m;
+  return StructuralModelOnMesh(p, w.nx, w.ny);
 }
 
 PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
@@ -70,14 +65,7 @@ PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
                      "a project whose model is lumped or block_with_hole for a pdss study",
                      "model type \"" + p.model.type + "\"");
   PdssSettings w;
-  if (auto v = s.Optional("mesh")) {
-    if (p.model.type != "block_with_hole") v->Fail("no mesh (the model is not a block_with_hole)");
-    Eigen::VectorXd m = v->Vector(2);
-    w.nx = (int)m[0];
-    w.ny = (int)m[1];
-    if (m[0] != w.nx || m[1] != w.ny || w.nx < 3 || w.ny < 3 || w.nx % 2 == 0 || w.ny % 2 == 0)
-      v->Fail("[nx, ny] with odd integers >= 3");
-  }
+  ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
 
   // Parameters and their sample values.
