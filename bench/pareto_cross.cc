@@ -35,7 +35,7 @@ int Run(int argc, char** argv) {
   int nx = 201, ny = 401, reps = 3;
   double from = 5, to = 85, step = 1;
   bool print = false, integrated = false;
-  int starts = 1;
+  int starts = 1, threads = 2;
   std::string file = EW_SOURCE_DIR "/assets/examples/block_with_hole.json";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--mesh") && i + 2 < argc) {
@@ -49,6 +49,8 @@ int Run(int argc, char** argv) {
       reps = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--starts") && i + 1 < argc) {
       starts = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--project") && i + 1 < argc) {
       file = argv[++i];
     } else if (!std::strcmp(argv[i], "--print")) {
@@ -56,7 +58,7 @@ int Run(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--integrated")) {
       integrated = true;
     } else {
-      std::fprintf(stderr, "usage: %s [--mesh NX NY] [--values FROM TO STEP] [--reps N] [--print] [--integrated] [--starts N] [--project FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--mesh NX NY] [--values FROM TO STEP] [--reps N] [--print] [--integrated] [--starts N] [--threads N] [--project FILE]\n", argv[0]);
       return 2;
     }
   }
@@ -94,7 +96,7 @@ int Run(int argc, char** argv) {
   o.cso.max_iterations = 100;
   o.cso.starts = starts;
   o.nested = !integrated;
-  o.threads = 2;
+  o.threads = threads;
   cso::ParetoFront f;
   const std::string name = std::string("pareto_block_") + (integrated ? "integrated" : "nested") +
                            "_" + std::to_string(o.values.size()) + "_points";

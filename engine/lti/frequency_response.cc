@@ -22,7 +22,21 @@ FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : 
   // Q as the Householder sequence, O(n²) per column of B and row of C, not formed (O(n³)).
   Bt_ = hd.matrixQ().transpose() * b.B;
   Ct_ = b.C * hd.matrixQ();
+  Ct_complex_ = Ct_.cast<std::complex<double>>();
 }
+
+namespace {
+
+// Evaluate's elimination workspace, one per thread: the optimizers evaluate millions of
+// frequencies on worker threads, and a malloc per matrix per call made them contend for the
+// allocator's lock (in WASM, whose allocator has one lock, two threads ran 3× slower than one).
+struct EvaluateWorkspace {
+  Eigen::MatrixXcd M, X;
+  Eigen::MatrixXd R;
+};
+thread_local EvaluateWorkspace tls_workspace;
+
+}  // namespace
 
 Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
   using C = std::complex<double>;
@@ -36,11 +50,15 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
   // row at each update), so that a pivot can be recognized as pure rounding noise: then jω is
   // (numerically) a pole. A test against max|M| instead would flag lightly damped poles of
   // high-frequency modes (ζ = 1e-6 at 1e4 rad/s has a true pivot of 2e-6 next to entries of 1e8).
-  Eigen::MatrixXcd M = (-H_).cast<C>();
+  EvaluateWorkspace& ws = tls_workspace;
+  Eigen::MatrixXcd& M = ws.M;
+  Eigen::MatrixXd& R = ws.R;
+  Eigen::MatrixXcd& X = ws.X;
+  M = (-H_).cast<C>();
   M.diagonal().array() += C(0.0, omega);
-  Eigen::MatrixXd R = H_.cwiseAbs();
+  R = H_.cwiseAbs();
   R.diagonal().array() += std::fabs(omega);
-  Eigen::MatrixXcd X = Bt_.cast<C>();
+  X = Bt_.cast<C>();
   for (long k = 0; k + 1 < n; ++k) {
     if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
       M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
@@ -66,7 +84,7 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
       X(k, j) = s / M(k, k);
     }
   }
-  G.noalias() += Ct_.cast<C>() * X;
+  G.noalias() += Ct_complex_ * X;
   return G;
 }
 

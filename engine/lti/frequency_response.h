@@ -23,6 +23,7 @@ class FrequencyResponseEvaluator {
   Eigen::MatrixXd H_;   // Qᵀ A Q, upper Hessenberg
   Eigen::MatrixXd Bt_;  // Qᵀ B
   Eigen::MatrixXd Ct_;  // C Q
+  Eigen::MatrixXcd Ct_complex_;  // C Q as complex, for the product in Evaluate
   Eigen::MatrixXd D_;
 };
 

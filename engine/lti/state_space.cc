@@ -48,20 +48,22 @@ StateSpace StateSpace::Channel(long out, long in) const {
   return StateSpace{A, B.col(in), C.row(out), D.block(out, in, 1, 1)};
 }
 
-StateSpace Balanced(const StateSpace& sys) {
-  StateSpace b = sys;
-  const long n = sys.states();
-  if (n < 2) return b;
-  constexpr double kRadix = 2.0, kRadix2 = kRadix * kRadix;
+namespace {
+
+// Parlett–Reinsch on `a` in place; returns the diagonal T of T⁻¹ a T.
+Eigen::VectorXd BalanceInPlace(Eigen::MatrixXd& a) {
+  const long n = a.rows();
   Eigen::VectorXd t = Eigen::VectorXd::Ones(n);
+  if (n < 2) return t;
+  constexpr double kRadix = 2.0, kRadix2 = kRadix * kRadix;
   for (int sweep = 0, done = 0; !done && sweep < 100; ++sweep) {
     done = 1;
     for (long i = 0; i < n; ++i) {
       double c = 0.0, r = 0.0;
       for (long j = 0; j < n; ++j) {
         if (j == i) continue;
-        c += std::fabs(b.A(j, i));
-        r += std::fabs(b.A(i, j));
+        c += std::fabs(a(j, i));
+        r += std::fabs(a(i, j));
       }
       if (c == 0.0 || r == 0.0) continue;
       const double s = c + r;
@@ -71,13 +73,22 @@ StateSpace Balanced(const StateSpace& sys) {
       while (c > g && f > 1e-150) f /= kRadix, c /= kRadix2;
       if ((c + r) / f < 0.95 * s) {
         done = 0;
-        b.A.row(i) /= f;
-        b.A.col(i) *= f;
+        a.row(i) /= f;
+        a.col(i) *= f;
         t[i] *= f;
       }
     }
   }
-  for (long i = 0; i < n; ++i) {
+  return t;
+}
+
+}  // namespace
+
+StateSpace Balanced(const StateSpace& sys) {
+  StateSpace b = sys;
+  if (sys.states() < 2) return b;
+  const Eigen::VectorXd t = BalanceInPlace(b.A);
+  for (long i = 0; i < t.size(); ++i) {
     b.B.row(i) /= t[i];
     b.C.col(i) *= t[i];
   }
@@ -86,7 +97,9 @@ StateSpace Balanced(const StateSpace& sys) {
 
 Eigen::VectorXcd Poles(const StateSpace& sys) {
   if (sys.states() == 0) return Eigen::VectorXcd();
-  Eigen::EigenSolver<Eigen::MatrixXd> es(Balanced(sys).A, /*computeEigenvectors=*/false);
+  Eigen::MatrixXd a = sys.A;
+  BalanceInPlace(a);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a, /*computeEigenvectors=*/false);
   Eigen::VectorXcd p = es.eigenvalues();
   std::vector<std::complex<double>> v(p.data(), p.data() + p.size());
   std::sort(v.begin(), v.end(), [](auto a, auto b) {
