@@ -25,7 +25,7 @@ io::Json ShortParetoProject() {
   io::Json doc = io::Json::parse(io::ReadTextFile(kAssets + "/examples/block_with_hole.json"));
   io::Json study;
   for (auto& s : doc["studies"])
-    if (s["type"] == "pareto") study = s;
+    if (s["name"] == "pareto") study = s;
   study["settings"]["values"] = {30, 34, 35, 36, 40, 85};
   study["settings"]["orderings"] = {"shape"};
   study["settings"].erase("true_model");
@@ -76,19 +76,22 @@ TEST(HeadlessParetoFigure, CsoPanelShowsTheResultAgainstTheThesis) {
   const fs::path file = fs::temp_directory_path() / "eigenwork_pareto_panel.json";
   io::WriteFileAtomic(file.string(), ShortParetoProject().dump(2));
   bool ran = false, open = false;
+  std::string why;
   headless::DriveWorkbench(file.string(), 1400, 900, kAssets, {{"CSO panel", true}}, 4,
                            [&](int f, ui::App& app, ImGuiIO&) {
                              if (f == 1) {
                                const StudyResult* r = app.RunStudyNow("pareto");
                                ran = r && r->status == StudyStatus::kOk && r->checks.size() == 1 &&
                                      r->checks[0].pass;
+                               why = !r ? "no result: " + (app.log().empty() ? std::string() : app.log().back().text)
+                                        : r->message + " (" + std::to_string(r->checks.size()) + " checks)";
                              }
                              if (f == 3) {
                                const auto w = app.OpenWindows();
                                open = std::find(w.begin(), w.end(), "CSO panel") != w.end();
                              }
                            });
-  EXPECT_TRUE(ran);
+  EXPECT_TRUE(ran) << why;
   EXPECT_TRUE(open);
 }
 
