@@ -14,8 +14,7 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-using test::NearColor;
-using test::PixelAt;
+using test::ColouredPixels;
 
 TEST(HeadlessCsoFigure, SensitivityOpenLoopAndLineSearchRender) {
   // Two methods of the example's study keep the test short; the figures are the same kind.
@@ -36,11 +35,7 @@ TEST(HeadlessCsoFigure, SensitivityOpenLoopAndLineSearchRender) {
     ASSERT_EQ(img.width, 800);
     ASSERT_EQ(img.plots.size(), fig->panels.size());
     const plot::PlotInfo& a = img.plots[0];
-    int coloured = 0;
-    for (int y = (int)a.area_min.y + 2; y < (int)a.area_max.y - 2; ++y)
-      for (int x = (int)a.area_min.x + 2; x < (int)a.area_max.x - 2; ++x)
-        if (!NearColor(PixelAt(img, x, y), {255, 255, 255}, 10)) ++coloured;
-    EXPECT_GT(coloured, 300);
+    EXPECT_GT(ColouredPixels(img, a), 300);
   }
   // |Wp S| of each optimum stays below the bound 1 and touches it (the constraint is active).
   const Figure* s = r.FindFigure("sensitivity");

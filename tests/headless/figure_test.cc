@@ -18,6 +18,7 @@ namespace {
 
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
+using test::ColouredPixels;
 using test::NearColor;
 using test::PixelAt;
 using test::Rgb;
@@ -39,11 +40,7 @@ TEST(HeadlessFigure, BodePngHasSizeContentAndCurveWhereDataSaysSo) {
 
   // Plot area not blank: many distinct non-white pixels inside the magnitude panel.
   const plot::PlotInfo& mag = img.plots[0];
-  int coloured = 0;
-  for (int y = (int)mag.area_min.y + 2; y < (int)mag.area_max.y - 2; ++y)
-    for (int x = (int)mag.area_min.x + 2; x < (int)mag.area_max.x - 2; ++x)
-      if (!NearColor(PixelAt(img, x, y), {255, 255, 255}, 10)) ++coloured;
-  EXPECT_GT(coloured, 1500);
+  EXPECT_GT(ColouredPixels(img, mag), 1500);
 
   // The curve colour (palette 0: 31,119,180) within 2 px of the predicted position of samples
   // along the magnitude series, excluding the steep flanks of the resonances where a 2 px

@@ -17,8 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kAssets = EW_SOURCE_DIR "/assets";
 
-using test::NearColor;
-using test::PixelAt;
+using test::ColouredPixels;
 
 // The example's study on a few values around the 35 -> 36 % switch (the example runs all 81).
 io::Json ShortParetoProject() {
@@ -46,11 +45,7 @@ TEST(HeadlessParetoFigure, FrontAlphaContourOptimumAndFixedControllerRender) {
     const headless::Image img = headless::RenderFigure(*fig, 800, 560, kAssets);
     ASSERT_EQ(img.plots.size(), fig->panels.size());
     const plot::PlotInfo& a = img.plots[0];
-    int coloured = 0;
-    for (int y = (int)a.area_min.y + 2; y < (int)a.area_max.y - 2; ++y)
-      for (int x = (int)a.area_min.x + 2; x < (int)a.area_max.x - 2; ++x)
-        if (!NearColor(PixelAt(img, x, y), {255, 255, 255}, 10)) ++coloured;
-    EXPECT_GT(coloured, 300);
+    EXPECT_GT(ColouredPixels(img, a), 300);
   }
   // Figure 6-6: the front peaks at 35 %, with the 2 <-> 3 switches of the PDSS model between 34
   // and 35 % and (the values jump from 40 to 85 %) between 40 and 85 % as vertical lines at the
