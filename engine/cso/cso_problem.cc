@@ -7,6 +7,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "core/input_error.h"
@@ -90,14 +91,83 @@ double MassBar(const PlantFamily& f, const CsoOptions& o) {
 double StepFor(double p) { return 1e-6 * std::max(1.0, std::abs(p)); }
 
 // ---------------------------------------------------------------------------------------------
+// What the constraint rows of one NLP need at an iterate, memoized: the plant at p (its model,
+// poles and frequency-response evaluator, and its response on the NLP's sampled frequencies) and
+// the closed-loop poles at (p, Kp, ωc). The backends ask for the same point several times
+// (values, Jacobian, MaxViolation), the central differences of the stability rows step variables
+// the loop does not depend on (t, ωb), and in the nested inner problem p is fixed: the plant is
+// then evaluated once per NLP instead of at every evaluation. A few recent entries are kept
+// (a central difference visits p − h, p + h and p in turn). One NLP is solved by one thread.
+class LoopCache {
+ public:
+  struct Plant {
+    double p = 0.0;
+    lti::StateSpace G;
+    Eigen::VectorXcd poles;  // lti::Poles(G)
+    std::optional<lti::FrequencyResponseEvaluator> response;
+    std::vector<cd> sampled;  // G(jω_i) on the NLP's sampled set, filled by SampledLoop
+  };
+
+  explicit LoopCache(const PlantFamily& family) : family_(family) {
+    plants_.reserve(kPlants);  // no reallocation: entries are returned by reference
+    loops_.reserve(kLoops);
+  }
+
+  Plant& PlantAt(double p) {
+    for (Plant& e : plants_)
+      if (e.p == p) return e;
+    Plant e;
+    e.p = p;
+    e.G = family_.plant(p);
+    e.poles = lti::Poles(e.G);
+    e.response.emplace(e.G);
+    return Insert(plants_, next_plant_, kPlants, std::move(e));
+  }
+
+  // Poles of the unity-feedback loop of C(Kp, ωc)·G(p), sorted as lti::Poles sorts.
+  const Eigen::VectorXcd& ClosedLoopPoles(double p, double kp, double omega_c) {
+    for (const Loop& e : loops_)
+      if (e.p == p && e.kp == kp && e.omega_c == omega_c) return e.poles;
+    const lti::StateSpace C = lti::LeadRollOffController(kp, omega_c).ToStateSpace();
+    Loop e{p, kp, omega_c, lti::ClosedLoopPoles(PlantAt(p).G, C)};
+    return Insert(loops_, next_loop_, kLoops, std::move(e)).poles;
+  }
+
+ private:
+  struct Loop {
+    double p, kp, omega_c;
+    Eigen::VectorXcd poles;
+  };
+  static constexpr size_t kPlants = 4, kLoops = 8;
+
+  template <class T>
+  static T& Insert(std::vector<T>& ring, size_t& next, size_t capacity, T&& e) {
+    if (ring.size() < capacity) {
+      ring.push_back(std::move(e));
+      return ring.back();
+    }
+    T& slot = ring[next];
+    next = (next + 1) % capacity;
+    slot = std::move(e);
+    return slot;
+  }
+
+  const PlantFamily& family_;
+  std::vector<Plant> plants_;
+  std::vector<Loop> loops_;
+  size_t next_plant_ = 0, next_loop_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
 // The sampled constraint rows f_i = |Wp S(jω_i)|² (minus t for the inner problem) with their
 // analytic derivatives in the controller and weight parameters and a central difference of
 // G(jω_i) in p. Memoizes the last x (backends ask for values and Jacobian separately).
 class SampledLoop {
  public:
-  SampledLoop(const PlantFamily& family, const Layout& layout, const DesignPoint& fixed,
+  SampledLoop(std::shared_ptr<LoopCache> cache, const Layout& layout, const DesignPoint& fixed,
               const CsoOptions& o, std::vector<double> omega)
-      : family_(family), layout_(layout), fixed_(fixed), A_(o.A), M_(o.M), omega_(std::move(omega)) {}
+      : cache_(std::move(cache)), layout_(layout), fixed_(fixed), A_(o.A), M_(o.M),
+        omega_(std::move(omega)) {}
 
   int rows() const { return static_cast<int>(omega_.size()); }
 
@@ -114,11 +184,14 @@ class SampledLoop {
   }
 
  private:
-  std::vector<cd> Response(double p) const {
-    const lti::FrequencyResponseEvaluator ev(family_.plant(p));
-    std::vector<cd> g(omega_.size());
-    for (size_t i = 0; i < omega_.size(); ++i) g[i] = ev.Evaluate(omega_[i])(0, 0);
-    return g;
+  // G(jω_i) at p on the sampled set (computed once per plant entry of the cache).
+  const std::vector<cd>& Response(double p) {
+    LoopCache::Plant& e = cache_->PlantAt(p);
+    if (e.sampled.size() != omega_.size()) {
+      e.sampled.resize(omega_.size());
+      for (size_t i = 0; i < omega_.size(); ++i) e.sampled[i] = e.response->EvaluateEntry(omega_[i], 0, 0);
+    }
+    return e.sampled;
   }
 
   void Update(const Vec& x) {
@@ -126,9 +199,10 @@ class SampledLoop {
     const DesignPoint d = Decode(layout_, x, fixed_);
     const lti::LeadRollOffController C(d.kp, d.omega_c);
     const lti::PerformanceWeight W(d.omega_b, A_, M_);
+    const double h = StepFor(d.p);
+    // Copies: the cache may replace an entry while the neighbours are computed.
     const std::vector<cd> g = Response(d.p);
     std::vector<cd> gp, gm;
-    const double h = StepFor(d.p);
     if (layout_.has_p) {
       gp = Response(d.p + h);
       gm = Response(d.p - h);
@@ -143,7 +217,7 @@ class SampledLoop {
       const cd F = wp * s;
       f_[i] = std::norm(F) - (layout_.inner ? x[layout_.ilast] : 0.0);
       // d|F|² = 2 Re(conj(F) dF); dF = dWp S − Wp S² (dG C + G dC).
-      const auto dcs = C.ResponseGradient(w);  // d/dKp, d/dωc
+      const auto dcs = C.Gradient(w);  // d/dKp, d/dωc
       const cd dF_kp = -wp * s * s * g[i] * dcs[0];
       const cd dF_wc = -wp * s * s * g[i] * dcs[1];
       jac_(i, layout_.ikp) = 2.0 * std::real(std::conj(F) * dF_kp) * d.kp;  // log Kp
@@ -151,7 +225,7 @@ class SampledLoop {
       if (layout_.inner) {
         jac_(i, layout_.ilast) = -1.0;
       } else {
-        const cd dF_wb = W.ResponseGradient(w)[0] * s;
+        const cd dF_wb = W.Gradient(w)[0] * s;
         jac_(i, layout_.ilast) = 2.0 * std::real(std::conj(F) * dF_wb) * d.omega_b;
       }
       if (layout_.has_p) {
@@ -164,7 +238,7 @@ class SampledLoop {
     has_ = true;
   }
 
-  const PlantFamily& family_;
+  std::shared_ptr<LoopCache> cache_;
   Layout layout_;
   DesignPoint fixed_;
   double A_, M_;
@@ -175,12 +249,10 @@ class SampledLoop {
 };
 
 // Largest real part of the closed-loop poles of G(p) under C (states of G and C).
-double SpectralAbscissa(const PlantFamily& family, const DesignPoint& d) {
-  const lti::LeadRollOffController C(d.kp, d.omega_c);
-  const lti::OneDofLoop lp = lti::MakeOneDofLoop(family.plant(d.p), C.ToStateSpace());
+double SpectralAbscissa(LoopCache& cache, const DesignPoint& d) {
+  const Eigen::VectorXcd& poles = cache.ClosedLoopPoles(d.p, d.kp, d.omega_c);
   double a = -kInf;
-  for (long i = 0; i < lp.closed_loop_poles.size(); ++i)
-    a = std::max(a, lp.closed_loop_poles[i].real());
+  for (long i = 0; i < poles.size(); ++i) a = std::max(a, poles[i].real());
   return a;
 }
 
@@ -222,7 +294,7 @@ Exact ExactNorm(const PlantFamily& family, const DesignPoint& d, double A, doubl
       const std::vector<double> grid = lti::AdaptiveFrequencyGrid(wps, 1e-2, 1e4, 200);
       const lti::FrequencyResponseEvaluator ev(wps);
       std::vector<double> a(grid.size());
-      for (size_t i = 0; i < grid.size(); ++i) a[i] = std::abs(ev.Evaluate(grid[i])(0, 0));
+      for (size_t i = 0; i < grid.size(); ++i) a[i] = std::abs(ev.EvaluateEntry(grid[i], 0, 0));
       for (size_t i = 1; i + 1 < grid.size(); ++i)
         if (a[i] > above && a[i] >= a[i - 1] && a[i] >= a[i + 1]) e.maxima.push_back(grid[i]);
     }
@@ -245,30 +317,28 @@ long PoleRows(long plant_states) {
   return ((plant_states + 3) / 2 + plant_states / 2) * (2 * kPoleSpread + 1);
 }
 
-void PoleSamples(const PlantFamily& family, const DesignPoint& d, double A, double M, bool inner,
-                 double t, Vec& out) {
+void PoleSamples(LoopCache& cache, const DesignPoint& d, double A, double M, bool inner, double t,
+                 Vec& out) {
   const lti::LeadRollOffController C(d.kp, d.omega_c);
   const lti::PerformanceWeight W(d.omega_b, A, M);
-  const lti::StateSpace G = family.plant(d.p);
-  const lti::OneDofLoop lp = lti::MakeOneDofLoop(G, C.ToStateSpace());
   std::vector<std::pair<double, double>> poles;  // |λ|, ζ
   auto take = [&poles](const Eigen::VectorXcd& p) {
-    std::vector<std::pair<double, double>> v;
+    const size_t first = poles.size();
     for (long i = 0; i < p.size(); ++i)
-      if (p[i].imag() > 0) v.emplace_back(std::abs(p[i]), -p[i].real() / std::abs(p[i]));
-    std::sort(v.begin(), v.end());
-    poles.insert(poles.end(), v.begin(), v.end());
+      if (p[i].imag() > 0) poles.emplace_back(std::abs(p[i]), -p[i].real() / std::abs(p[i]));
+    std::sort(poles.begin() + first, poles.end());
   };
-  take(lp.closed_loop_poles);
-  take(lti::Poles(G));
-  const lti::FrequencyResponseEvaluator ev(G);
+  take(cache.ClosedLoopPoles(d.p, d.kp, d.omega_c));
+  const LoopCache::Plant& plant = cache.PlantAt(d.p);
+  take(plant.poles);
+  const lti::FrequencyResponseEvaluator& ev = *plant.response;
   out.setZero();
   long row = 0;
   for (const auto& [wn, zeta] : poles) {
     for (int k = -kPoleSpread; k <= kPoleSpread && row < out.size(); ++k, ++row) {
       if (zeta > kLightDamping) continue;
       const double w = wn * std::max(0.05, 1.0 + k * std::max(zeta, 1e-4));
-      const cd s = 1.0 / (1.0 + ev.Evaluate(w)(0, 0) * C.Response(w));
+      const cd s = 1.0 / (1.0 + ev.EvaluateEntry(w, 0, 0) * C.Response(w));
       out[row] = std::norm(W.Response(w) * s);
     }
   }
@@ -318,7 +388,8 @@ Nlp BuildNlp(const PlantFamily& family, const CsoOptions& o, const Layout& l,
           }
         });
   }
-  nlp.sampled = std::make_shared<SampledLoop>(family, l, fixed, o, omega);
+  auto cache = std::make_shared<LoopCache>(family);
+  nlp.sampled = std::make_shared<SampledLoop>(cache, l, fixed, o, omega);
   optim::NonlinearConstraint c;
   c.name = "|Wp S(jw_i)|^2";
   const int m = nlp.sampled->rows();
@@ -330,18 +401,17 @@ Nlp BuildNlp(const PlantFamily& family, const CsoOptions& o, const Layout& l,
   c.values = [s](const Vec& x, Vec& out) { s->Values(x, out); };
   c.jacobian = [s](const Vec& x, Vec& v) { s->Jacobian(x, v); };
   pr.AddConstraint(std::move(c));
-  const PlantFamily* fam = &family;
   pr.AddConstraint("closed-loop spectral abscissa", Vec::Constant(1, -kInf),
-                   Vec::Constant(1, -o.stability_margin), [l, fixed, fam](const Vec& x, Vec& out) {
-                     out[0] = SpectralAbscissa(*fam, Decode(l, x, fixed));
+                   Vec::Constant(1, -o.stability_margin), [l, fixed, cache](const Vec& x, Vec& out) {
+                     out[0] = SpectralAbscissa(*cache, Decode(l, x, fixed));
                    });
-  const long pairs = PoleRows(family.plant(fixed.p).states());
+  const long pairs = PoleRows(cache->PlantAt(fixed.p).G.states());
   const double A = o.A, M = o.M;
   const int it = l.ilast;
   pr.AddConstraint("|Wp S(j Im lambda_k)|^2", Vec::Constant(pairs, -kInf),
                    Vec::Constant(pairs, l.inner ? 0.0 : 1.0),
-                   [l, fixed, fam, A, M, it](const Vec& x, Vec& out) {
-                     PoleSamples(*fam, Decode(l, x, fixed), A, M, l.inner, l.inner ? x[it] : 0.0, out);
+                   [l, fixed, cache, A, M, it](const Vec& x, Vec& out) {
+                     PoleSamples(*cache, Decode(l, x, fixed), A, M, l.inner, l.inner ? x[it] : 0.0, out);
                    });
   return nlp;
 }

@@ -81,14 +81,7 @@ ParetoFront ComputeParetoFront(const PlantFamily& family, const ParetoOptions& o
   size_t done = 0;
   pdss::Control control;
   control.cancelled = [&cancelled] { return cancelled.load(); };
-  int threads = options.threads;
-#if defined(__EMSCRIPTEN__)
-  // One thread in WASM: the points' many small allocations (eigenvalue problems, state-space
-  // interconnections) serialize on the WASM allocator's single lock, and two threads ran the
-  // front 2× slower than one (docs/validation_notes/block_with_hole.md).
-  threads = 1;
-#endif
-  pdss::ParallelFor(n, threads, [&](size_t k) {
+  pdss::ParallelFor(n, options.threads, [&](size_t k) {
     ParetoPoint& pt = front.points[k];
     pt.p = options.values[k];
     CsoOptions o = options.cso;

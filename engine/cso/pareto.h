@@ -38,7 +38,7 @@ struct ParetoOptions {
   /// ignored (p is fixed at each value), start.p is overwritten.
   CsoOptions cso;
   bool nested = true;  // false: integrated optimization over {Kp, ωc, ωb} at each p
-  int threads = 2;  // natively; the WASM build uses one (allocator contention, pareto.cc)
+  int threads = 2;  // points solved in parallel (natively and in WASM)
   /// Called after each finished point (from a worker thread, under a lock): points done, total,
   /// the point just finished. Return false to cancel.
   std::function<bool(size_t done, size_t total, const ParetoPoint& point)> progress;

@@ -38,12 +38,10 @@ thread_local EvaluateWorkspace tls_workspace;
 
 }  // namespace
 
-Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
+bool FrequencyResponseEvaluator::SolveShifted(double omega, Eigen::MatrixXcd& X) const {
   using C = std::complex<double>;
   const long n = H_.rows();
-  const long m = Bt_.cols();
-  Eigen::MatrixXcd G = D_.cast<C>();
-  if (n == 0) return G;
+  const long m = X.cols();
   // Solve (jωI − H) X = Bt by Gaussian elimination with partial pivoting restricted to the one
   // subdiagonal of the Hessenberg form. R carries, entry by entry, the sum of the magnitudes that
   // were combined into M (|ω| + |h_kk| on the diagonal, |h_ij| elsewhere, plus |l|·R of the pivot
@@ -53,12 +51,10 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
   EvaluateWorkspace& ws = tls_workspace;
   Eigen::MatrixXcd& M = ws.M;
   Eigen::MatrixXd& R = ws.R;
-  Eigen::MatrixXcd& X = ws.X;
   M = (-H_).cast<C>();
   M.diagonal().array() += C(0.0, omega);
   R = H_.cwiseAbs();
   R.diagonal().array() += std::fabs(omega);
-  X = Bt_.cast<C>();
   for (long k = 0; k + 1 < n; ++k) {
     if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
       M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
@@ -73,19 +69,43 @@ Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
   }
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for (long k = n - 1; k >= 0; --k) {
-    if (std::abs(M(k, k)) <= 16.0 * eps * R(k, k) + std::numeric_limits<double>::min()) {
-      // jω is a pole: the response is unbounded.
-      const double inf = std::numeric_limits<double>::infinity();
-      return Eigen::MatrixXcd::Constant(G.rows(), G.cols(), C(inf, 0.0));
-    }
+    if (std::abs(M(k, k)) <= 16.0 * eps * R(k, k) + std::numeric_limits<double>::min())
+      return false;  // jω is a pole: the response is unbounded
     for (long j = 0; j < m; ++j) {
       C s = X(k, j);
       for (long c = k + 1; c < n; ++c) s -= M(k, c) * X(c, j);
       X(k, j) = s / M(k, k);
     }
   }
+  return true;
+}
+
+Eigen::MatrixXcd FrequencyResponseEvaluator::Evaluate(double omega) const {
+  using C = std::complex<double>;
+  Eigen::MatrixXcd G = D_.cast<C>();
+  if (H_.rows() == 0) return G;
+  Eigen::MatrixXcd& X = tls_workspace.X;
+  X = Bt_.cast<C>();
+  if (!SolveShifted(omega, X)) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return Eigen::MatrixXcd::Constant(G.rows(), G.cols(), C(inf, 0.0));
+  }
   G.noalias() += Ct_complex_ * X;
   return G;
+}
+
+std::complex<double> FrequencyResponseEvaluator::EvaluateEntry(double omega, long out,
+                                                               long in) const {
+  using C = std::complex<double>;
+  const C d = D_(out, in);
+  const long n = H_.rows();
+  if (n == 0) return d;
+  Eigen::MatrixXcd& X = tls_workspace.X;
+  X = Bt_.col(in).cast<C>();
+  if (!SolveShifted(omega, X)) return C(std::numeric_limits<double>::infinity(), 0.0);
+  C g = d;
+  for (long k = 0; k < n; ++k) g += Ct_complex_(out, k) * X(k, 0);
+  return g;
 }
 
 std::pair<double, double> DefaultFrequencyRange(const StateSpace& sys) {
@@ -137,7 +157,7 @@ BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double
   d.phase_deg.reserve(omega.size());
   double prev = 0.0;
   for (size_t i = 0; i < omega.size(); ++i) {
-    std::complex<double> g = eval.Evaluate(omega[i])(out, in);
+    std::complex<double> g = eval.EvaluateEntry(omega[i], out, in);
     double mag = std::abs(g);
     d.magnitude_db.push_back(std::isfinite(mag) ? 20.0 * std::log10(mag)
                                                 : std::numeric_limits<double>::infinity());
@@ -152,7 +172,7 @@ BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double
 std::pair<double, double> PeakGain(const StateSpace& sys, long out, long in,
                                    const std::vector<double>& omega) {
   FrequencyResponseEvaluator eval(sys);
-  auto gain = [&](double w) { return std::abs(eval.Evaluate(w)(out, in)); };
+  auto gain = [&](double w) { return std::abs(eval.EvaluateEntry(w, out, in)); };
   if (omega.empty()) return {gain(0.0), 0.0};
   size_t best = 0;
   double best_gain = -1.0;

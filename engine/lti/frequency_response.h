@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <complex>
 #include <vector>
 
 #include "lti/state_space.h"
@@ -14,12 +15,19 @@ class FrequencyResponseEvaluator {
   explicit FrequencyResponseEvaluator(const StateSpace& sys);
   /// G(jω), outputs x inputs. Entries are ±inf when jω is (numerically) a pole.
   Eigen::MatrixXcd Evaluate(double omega) const;
+  /// The one entry G_out,in(jω) without allocating (the optimizers' sampled constraints call
+  /// this millions of times, from several threads): ±inf when jω is (numerically) a pole.
+  /// (out, in) must be a channel of the model.
+  std::complex<double> EvaluateEntry(double omega, long out, long in) const;
   /// The Hessenberg form H = QᵀAQ (Q orthogonal) and QᵀB, CQ, D: the same transfer function.
   const Eigen::MatrixXd& hessenberg() const { return H_; }
   const Eigen::MatrixXd& transformed_b() const { return Bt_; }
   const Eigen::MatrixXd& transformed_c() const { return Ct_; }
 
  private:
+  // Solves (jωI − H) X = X in place (X holds columns of QᵀB on entry); false at a pole.
+  bool SolveShifted(double omega, Eigen::MatrixXcd& X) const;
+
   Eigen::MatrixXd H_;   // Qᵀ A Q, upper Hessenberg
   Eigen::MatrixXd Bt_;  // Qᵀ B
   Eigen::MatrixXd Ct_;  // C Q

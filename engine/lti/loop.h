@@ -28,6 +28,12 @@ struct OneDofLoop {
 /// Builds the loop of figure 5-1. Throws ew::InputError unless G and C are SISO and valid.
 OneDofLoop MakeOneDofLoop(const StateSpace& G, const StateSpace& C);
 
+/// OneDofLoop::closed_loop_poles alone: the eigenvalues of the closed-loop A (states [x_C; x_G]),
+/// sorted as Poles sorts, without building the loop's transfer functions (the optimizers'
+/// stability constraints evaluate this millions of times). Throws ew::InputError as
+/// MakeOneDofLoop does.
+Eigen::VectorXcd ClosedLoopPoles(const StateSpace& G, const StateSpace& C);
+
 /// The quantities of the `loop_analysis` study (issue 4) for plant G, tunable controller C and
 /// performance weight Wp: margins of L = GC, Ms, ‖Wp S‖∞ (thesis A eq. (2-6)) with its gradient.
 struct LoopAnalysis {

@@ -73,7 +73,7 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
   const double lo = opt.w_min > 0 ? opt.w_min : lo0 * 1e-2;
   const double hi = opt.w_max > 0 ? opt.w_max : hi0 * 1e2;
   FrequencyResponseEvaluator eval(loop);
-  auto L = [&](double w) { return eval.Evaluate(w)(0, 0); };
+  auto L = [&](double w) { return eval.EvaluateEntry(w, 0, 0); };
   auto logmag = [&](double w) { return std::log(std::abs(L(w))); };
   auto imag = [&](double w) { return L(w).imag(); };
 

@@ -95,18 +95,32 @@ StateSpace Balanced(const StateSpace& sys) {
   return b;
 }
 
-Eigen::VectorXcd Poles(const StateSpace& sys) {
-  if (sys.states() == 0) return Eigen::VectorXcd();
-  Eigen::MatrixXd a = sys.A;
-  BalanceInPlace(a);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(a, /*computeEigenvectors=*/false);
-  Eigen::VectorXcd p = es.eigenvalues();
-  std::vector<std::complex<double>> v(p.data(), p.data() + p.size());
-  std::sort(v.begin(), v.end(), [](auto a, auto b) {
+namespace {
+// Poles' eigenvalue problem, one per thread: the optimizers' stability constraints ask for the
+// poles of small closed loops millions of times from worker threads, and a fresh solver costs a
+// dozen allocations per call (in WASM they serialize on the allocator's one lock). compute()
+// reuses the storage of a solver whose size has not changed.
+struct PolesWorkspace {
+  Eigen::MatrixXd a;
+  Eigen::EigenSolver<Eigen::MatrixXd> solver;
+};
+thread_local PolesWorkspace tls_poles;
+}  // namespace
+
+Eigen::VectorXcd Poles(const StateSpace& sys) { return Poles(sys.A); }
+
+Eigen::VectorXcd Poles(const Eigen::MatrixXd& A) {
+  if (A.rows() == 0) return Eigen::VectorXcd();
+  PolesWorkspace& ws = tls_poles;
+  ws.a = A;
+  BalanceInPlace(ws.a);
+  ws.solver.compute(ws.a, /*computeEigenvectors=*/false);
+  Eigen::VectorXcd p = ws.solver.eigenvalues();
+  std::sort(p.data(), p.data() + p.size(), [](auto a, auto b) {
     if (std::abs(a) != std::abs(b)) return std::abs(a) < std::abs(b);
     return a.imag() < b.imag();
   });
-  return Eigen::Map<Eigen::VectorXcd>(v.data(), (long)v.size());
+  return p;
 }
 
 std::vector<PoleInfo> DescribePoles(const Eigen::VectorXcd& poles) {

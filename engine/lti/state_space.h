@@ -29,6 +29,8 @@ struct StateSpace {
 /// Eigenvalues of A (poles of the model), sorted by increasing |λ| then by imaginary part.
 /// Computed on the balanced A (Balanced below).
 Eigen::VectorXcd Poles(const StateSpace& sys);
+/// The same for a state matrix A (square).
+Eigen::VectorXcd Poles(const Eigen::MatrixXd& A);
 
 /// The same model in balanced coordinates: x = T x̃ with T diagonal, powers of 2, chosen so that
 /// the off-diagonal row and column 1-norms of T⁻¹AT agree within a factor 2 (Parlett–Reinsch, the

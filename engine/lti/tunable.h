@@ -4,6 +4,7 @@
 // implement the same interface.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <string>
 #include <vector>
@@ -39,10 +40,13 @@ class LeadRollOffController final : public TunableBlock {
   StateSpace ToStateSpace() const override;
   std::complex<double> Response(double omega) const override;
   std::vector<std::complex<double>> ResponseGradient(double omega) const override;
+  /// ResponseGradient without allocating: {∂C/∂Kp, ∂C/∂ωc} (the CSO constraint rows).
+  std::array<std::complex<double>, 2> Gradient(double omega) const;
   double kp() const { return kp_; }
   double omega_c() const { return omega_c_; }
 
  private:
+  void Set(double kp, double omega_c);
   double kp_, omega_c_;
 };
 
@@ -58,8 +62,11 @@ class PerformanceWeight final : public TunableBlock {
   StateSpace ToStateSpace() const override;
   std::complex<double> Response(double omega) const override;
   std::vector<std::complex<double>> ResponseGradient(double omega) const override;
+  /// ResponseGradient without allocating: {∂/∂ωb, ∂/∂A, ∂/∂M}.
+  std::array<std::complex<double>, 3> Gradient(double omega) const;
 
  private:
+  void Set(double omega_b, double A, double M);
   double omega_b_, A_, M_;
 };
 

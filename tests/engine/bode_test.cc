@@ -51,6 +51,25 @@ TEST(FrequencyResponse, HessenbergSolveMatchesDenseSolveOnMimoModel) {
   }
 }
 
+TEST(FrequencyResponse, EntryMatchesTheFullResponseOnEveryChannel) {
+  std::srand(11);
+  lti::StateSpace s;
+  s.A = Eigen::MatrixXd::Random(7, 7) - 2.0 * Eigen::MatrixXd::Identity(7, 7);
+  s.B = Eigen::MatrixXd::Random(7, 3);
+  s.C = Eigen::MatrixXd::Random(2, 7);
+  s.D = Eigen::MatrixXd::Random(2, 3);
+  lti::FrequencyResponseEvaluator eval(s);
+  for (double w : {0.0, 0.3, 5.0, 1e3}) {
+    const Eigen::MatrixXcd g = eval.Evaluate(w);
+    for (long i = 0; i < 2; ++i)
+      for (long j = 0; j < 3; ++j)
+        EXPECT_LE(std::abs(eval.EvaluateEntry(w, i, j) - g(i, j)), 1e-13 * std::max(1.0, g.norm()))
+            << "w=" << w << " channel " << i << "," << j;
+  }
+  // At a pole on the axis the entry is infinite as well.
+  EXPECT_TRUE(std::isinf(std::abs(lti::FrequencyResponseEvaluator(Oscillator(5.0, 0.0)).EvaluateEntry(5.0, 0, 0))));
+}
+
 TEST(FrequencyResponse, PeakOfLightlyDampedOscillatorIsResolved) {
   const double wn = 42.7, zeta = 0.005;
   lti::StateSpace s = Oscillator(wn, zeta);

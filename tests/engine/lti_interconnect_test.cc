@@ -100,6 +100,43 @@ TEST(Interconnect, OneDofLoopOfFigure5_1) {
   EXPECT_FALSE(bad.closed_loop_stable);
 }
 
+// Sorted as Poles sorts: by modulus, then imaginary part.
+void ExpectSamePoles(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (long i = 0; i < a.size(); ++i)
+    EXPECT_LE(std::abs(a[i] - b[i]), 1e-12 * std::max(1.0, std::abs(b[i]))) << "pole " << i;
+}
+
+TEST(Interconnect, ClosedLoopPolesAreTheRootsOfOnePlusL) {
+  // The lead/roll-off controller on G2: every closed-loop pole λ solves 1 + G(λ) C(λ) = 0.
+  const StateSpace G = G2();
+  const LeadRollOffController C(1.5, 2.0);
+  const Eigen::VectorXcd p = ClosedLoopPoles(G, C.ToStateSpace());
+  ASSERT_EQ(p.size(), 4);
+  const double a = 3.0 / 2.0, b = 1.0 / 6.0, c = 1.0 / 10.0;
+  for (long i = 0; i < p.size(); ++i) {
+    const cd s = p[i];
+    const cd L = G2f(s) * 1.5 * (a * s + 1.0) / ((b * s + 1.0) * (c * s + 1.0));
+    EXPECT_LE(std::abs(1.0 + L), 1e-10 * std::max(1.0, std::abs(L))) << "pole " << s;
+  }
+  // The same poles as the closed loop built from the interconnections, also with feedthrough in
+  // both blocks (G1 as the controller: D = 0.5).
+  ExpectSamePoles(p, Poles(Feedback(Series(C.ToStateSpace(), G))));
+  ExpectSamePoles(ClosedLoopPoles(G1(), G1()), Poles(Feedback(Series(G1(), G1()))));
+  ExpectSamePoles(ClosedLoopPoles(G, G1()), Poles(Feedback(Series(G1(), G))));
+  ExpectSamePoles(ClosedLoopPoles(G, G1()), MakeOneDofLoop(G, G1()).closed_loop_poles);
+  // Only SISO blocks, named in the error.
+  StateSpace mimo = G2();
+  mimo.C = Eigen::MatrixXd::Ones(2, 2);
+  mimo.D = Eigen::MatrixXd::Zero(2, 1);
+  try {
+    ClosedLoopPoles(mimo, G1());
+    FAIL() << "a 2x1 plant was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("G"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Interconnect, MinimalRealizationRemovesHiddenModes) {
   // G + G has 2·2 states but McMillan degree 2; G2 in series with (s + 3)/(s + 3) (an
   // unobservable state) has degree 2; the 2-mass plant is minimal (degree 4).
