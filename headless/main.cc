@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   Args a = Parse(argc, argv);
   const std::map<std::string, std::string> help = {
       {"run", "usage: eigenwork-headless run PROJECT.json [--study NAME] --out DIR [--size WxH]\n"
-              "  Writes DIR/results.json {study, status, message, quantities, tables, figures} and\n"
+              "  Writes DIR/results.json {study, status, message, quantities, tables, figures, checks, log} and\n"
               "  DIR/FIG.png per figure; without --study, DIR/NAME/ for every study.\n"},
       {"render", "usage: eigenwork-headless render PROJECT.json --study NAME --figure FIG --out FILE.png [--size WxH]\n"},
       {"screenshot", "usage: eigenwork-headless screenshot PROJECT.json --out FILE.png [--size WxH] [--show TITLE]... [--hide TITLE]...\n"},

@@ -42,3 +42,11 @@ for b in "$NATIVE"/bin/*_cross; do
   fi
   python3 scripts/bench_table.py "build/bench/$name.native.txt" "build/bench/$name.wasm.txt"
 done
+
+# The Pareto front in the browser workbench (Chromium) against native: issue 6's "within 3x".
+if [ -f build/web/index.html ] && [ -x /usr/bin/chromium ] && [ -d tests/e2e/node_modules/playwright-core ]; then
+  echo "=== pareto_browser (browser workbench and native CLI)"
+  node bench/pareto_browser.js
+else
+  echo "(pareto_browser skipped: needs build/web, /usr/bin/chromium and tests/e2e/node_modules)"
+fi

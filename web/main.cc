@@ -22,22 +22,59 @@ GLFWwindow* g_window = nullptr;
 int g_fb_w = 0, g_fb_h = 0;
 std::string g_status;
 
+// Drawing policy. A frame is drawn while the user acts (and for a second after the last event:
+// ImGui needs a few frames to settle a click, a menu or a drag), when the page opened a project
+// or the canvas changed size, and otherwise at 4 frames per second while a study runs (its
+// progress) or 2 when idle; in between the browser keeps showing the last frame. Drawing every
+// animation frame cost a whole core with software WebGL (machines without a GPU, CI), taken from
+// the studies' worker threads: the Pareto front of bench/pareto_browser.js ran 2× slower.
+constexpr double kSettleMs = 1000.0, kBusyPeriodMs = 250.0, kIdlePeriodMs = 500.0;
+double g_last_input_ms = 0.0, g_last_draw_ms = -1e300;
+bool g_wake = true;
+long g_frames_drawn = 0;
+
+void NoteInput() { g_last_input_ms = emscripten_get_now(); }
+
+// Installed before ImGui's GLFW backend, which chains to them.
+void InstallInputWatch(GLFWwindow* w) {
+  glfwSetMouseButtonCallback(w, [](GLFWwindow*, int, int, int) { NoteInput(); });
+  glfwSetCursorPosCallback(w, [](GLFWwindow*, double, double) { NoteInput(); });
+  glfwSetScrollCallback(w, [](GLFWwindow*, double, double) { NoteInput(); });
+  glfwSetKeyCallback(w, [](GLFWwindow*, int, int, int, int) { NoteInput(); });
+  glfwSetCharCallback(w, [](GLFWwindow*, unsigned int) { NoteInput(); });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { NoteInput(); });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow*, int) { NoteInput(); });
+}
+
+bool ShouldDraw(bool changed) {
+  const double now = emscripten_get_now();
+  if (changed || g_wake || now - g_last_input_ms < kSettleMs) return true;
+  const double period = g_app->RunningJobs().empty() ? kIdlePeriodMs : kBusyPeriodMs;
+  return now - g_last_draw_ms >= period;
+}
+
 void Frame() {
   double css_w = 0, css_h = 0;
   emscripten_get_element_css_size("#canvas", &css_w, &css_h);
   const double dpr = emscripten_get_device_pixel_ratio();
   int w = std::max(1, (int)std::lround(css_w * dpr)), h = std::max(1, (int)std::lround(css_h * dpr));
-  if (w != g_fb_w || h != g_fb_h) {
+  const bool resized = w != g_fb_w || h != g_fb_h;
+  if (resized) {
     // Not glfwSetWindowSize: emscripten's GLFW requests fullscreen when the size equals the
     // screen's, which the browser refuses outside a user gesture.
     emscripten_set_canvas_element_size("#canvas", w, h);
     g_fb_w = w;
     g_fb_h = h;
   }
-  if (g_app->SetUiScale((float)dpr)) {
+  const bool rescaled = g_app->SetUiScale((float)dpr);
+  if (rescaled) {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
   }
+  if (!ShouldDraw(resized || rescaled)) return;
+  g_last_draw_ms = emscripten_get_now();
+  g_wake = false;
+  ++g_frames_drawn;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   // The UI works in device pixels (mouse positions from emscripten's GLFW are scaled to the
@@ -58,9 +95,11 @@ void Frame() {
 extern "C" {
 // Called from web/shell.html: an uploaded file or the autosaved project.
 EMSCRIPTEN_KEEPALIVE int ew_open_text(const char* name, const char* text) {
+  g_wake = true;
   return g_app && g_app->OpenProjectText(text, name) ? 1 : 0;
 }
 EMSCRIPTEN_KEEPALIVE int ew_open_example(const char* file) {
+  g_wake = true;
   return g_app && g_app->OpenProjectFile(std::string("/assets/examples/") + file) ? 1 : 0;
 }
 // A JSON summary for tests and the page: open project, log counts and the last log lines.
@@ -74,9 +113,11 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
       errors += e.level == ew::ui::LogLevel::kError;
       lines.push_back((e.level == ew::ui::LogLevel::kError ? "error: " : "") + e.text);
     }
+  const size_t total = lines.size();
   while (lines.size() > 20) lines.erase(lines.begin());
   j["errors"] = errors;
   j["log"] = lines;
+  j["log_total"] = total;  // lines logged so far: log[i] is line log_total − log.length + i
   j["framebuffer"] = {g_fb_w, g_fb_h};
   j["dpr"] = emscripten_get_device_pixel_ratio();
   j["windows"] = g_app ? g_app->OpenWindows() : std::vector<std::string>();
@@ -90,6 +131,7 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
       jobs.push_back({{"name", name}, {"progress", progress}, {"stage", stage}});
   j["jobs"] = jobs;
   j["threads"] = emscripten_has_threading_support() ? 1 : 0;
+  j["frames_drawn"] = g_frames_drawn;
   g_status = j.dump();
   return g_status.c_str();
 }
@@ -109,6 +151,7 @@ int main() {
                           {{"GLFW", std::string("emscripten's GLFW ") + glfwGetVersionString()}}});
   g_app = &app;
   app.Setup();
+  InstallInputWatch(g_window);
   ImGui_ImplGlfw_InitForOpenGL(g_window, true);
   ImGui_ImplOpenGL3_Init("#version 300 es");
   EM_ASM({ if (Module.ewReady) Module.ewReady(); });

@@ -36,6 +36,21 @@ struct EvaluateWorkspace {
 };
 thread_local EvaluateWorkspace tls_workspace;
 
+// |re| + |im|: LAPACK's pivot magnitude (cabs1 of zgetrf), within √2 of |z|, no square root.
+inline double Abs1(std::complex<double> z) { return std::fabs(z.real()) + std::fabs(z.imag()); }
+
+// a / b by Smith's algorithm (b ≠ 0): a few real operations where the library's complex division
+// (__divdc3, with its scaling and inf/nan cases) was a tenth of the optimizers' run time.
+inline std::complex<double> Div(std::complex<double> a, std::complex<double> b) {
+  const double br = b.real(), bi = b.imag();
+  if (std::fabs(br) >= std::fabs(bi)) {
+    const double r = bi / br, d = br + bi * r;
+    return {(a.real() + a.imag() * r) / d, (a.imag() - a.real() * r) / d};
+  }
+  const double r = br / bi, d = bi + br * r;
+  return {(a.real() * r + a.imag()) / d, (a.imag() * r - a.real()) / d};
+}
+
 }  // namespace
 
 bool FrequencyResponseEvaluator::SolveShifted(double omega, Eigen::MatrixXcd& X) const {
@@ -56,13 +71,13 @@ bool FrequencyResponseEvaluator::SolveShifted(double omega, Eigen::MatrixXcd& X)
   R = H_.cwiseAbs();
   R.diagonal().array() += std::fabs(omega);
   for (long k = 0; k + 1 < n; ++k) {
-    if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
+    if (Abs1(M(k + 1, k)) > Abs1(M(k, k))) {
       M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
       R.row(k).segment(k, n - k).swap(R.row(k + 1).segment(k, n - k));
       X.row(k).swap(X.row(k + 1));
     }
     if (M(k, k) == C(0.0)) continue;  // column already zero below the diagonal or singular
-    C l = M(k + 1, k) / M(k, k);
+    const C l = Div(M(k + 1, k), M(k, k));
     M.row(k + 1).segment(k, n - k) -= l * M.row(k).segment(k, n - k);
     R.row(k + 1).segment(k, n - k) += std::abs(l) * R.row(k).segment(k, n - k);
     X.row(k + 1) -= l * X.row(k);
@@ -74,7 +89,7 @@ bool FrequencyResponseEvaluator::SolveShifted(double omega, Eigen::MatrixXcd& X)
     for (long j = 0; j < m; ++j) {
       C s = X(k, j);
       for (long c = k + 1; c < n; ++c) s -= M(k, c) * X(c, j);
-      X(k, j) = s / M(k, k);
+      X(k, j) = Div(s, M(k, k));
     }
   }
   return true;

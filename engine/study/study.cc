@@ -71,6 +71,7 @@ io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const
     checks.push_back(cj);
   }
   j["checks"] = checks;
+  j["log"] = log;
   j["wall_seconds"] = wall_seconds;
   return j;
 }

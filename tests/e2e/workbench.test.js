@@ -7,17 +7,15 @@
 'use strict';
 const { test, before, after } = require('node:test');
 const assert = require('node:assert');
-const { spawn } = require('node:child_process');
 const fs = require('node:fs');
 const path = require('node:path');
 const zlib = require('node:zlib');
-const { chromium } = require('playwright-core');
+const harness = require('./harness.js');
+const { root, startWorkbench, status, waitFrames, clickItem, openExample } = harness;
 
-const root = path.resolve(__dirname, '..', '..');
-const webDir = path.join(root, 'build', 'web');
 const artifacts = path.join(__dirname, 'artifacts');
 
-let server, baseUrl, browser;
+let workbench;  // { baseUrl, browser, close }
 
 // Minimal PNG decoder (8-bit RGB/RGBA, non-interlaced) for screenshot analysis.
 function decodePng(buf) {
@@ -60,83 +58,36 @@ function distinctColours(img) {
 }
 
 before(async () => {
-  assert.ok(fs.existsSync(path.join(webDir, 'index.html')), 'build/web/index.html missing: run make web');
-  server = spawn('python3', [path.join(root, 'web', 'serve.py'), '--dir', webDir, '--port', '0', '--quiet']);
-  baseUrl = await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error('server did not start')), 10000);
-    server.stdout.on('data', (d) => {
-      const m = String(d).match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve(m[0]); }
-    });
-  });
-  browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader',
-           '--enable-unsafe-swiftshader'],
-  });
+  workbench = await startWorkbench();
   fs.mkdirSync(artifacts, { recursive: true });
 });
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server) server.kill();
+  if (workbench) await workbench.close();
 });
 
-async function status(page) { return page.evaluate(() => window.ewStatus()); }
-
-async function waitFrames(page, n = 3) {
-  for (let i = 0; i < n; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
-}
-
-async function clickItem(page, name, { hoverOnly = false } = {}) {
-  let st;
-  for (let i = 0; i < 30; i++) {
-    st = await status(page);
-    if (st.items[name]) break;
-    await waitFrames(page, 1);
-  }
-  const r = st.items[name];
-  assert.ok(r, `UI item "${name}" not found; items: ${Object.keys(st.items).join(', ')}`);
-  const x = (r[0] + r[2]) / 2 / st.dpr, y = (r[1] + r[3]) / 2 / st.dpr;
-  await page.mouse.move(x, y);
-  await waitFrames(page, 3);
-  if (!hoverOnly) {
-    await page.mouse.down();
-    await waitFrames(page, 2);
-    await page.mouse.up();
-  }
-  await waitFrames(page, 3);
-}
-
-// A new page on the workbench, loaded and ready; console errors and page errors are collected
-// into the returned array.
-async function openWorkbench(context) {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
-  page.on('pageerror', (e) => problems.push(String(e)));
-  await page.goto(baseUrl);
-  await page.waitForFunction(() => window.ewReadyDone === true, null, { timeout: 60000 });
-  return { page, problems };
-}
-
-// File > Open example > FILE through the menus; checks the log says it opened.
-async function openExample(page, file) {
-  await clickItem(page, 'File');
-  await clickItem(page, 'File>Open example', { hoverOnly: true });
-  await clickItem(page, `File>Open example>${file}`);
-  const st = await status(page);
-  assert.ok(st.log.some((l) => l.startsWith(`opened ${file}`)), st.log.join('\n'));
-}
+const openWorkbench = (context) => harness.openWorkbench(context, workbench.baseUrl);
 
 test('workbench loads, menus work, bad input is reported, project survives reload', async () => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  const context = await workbench.browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   const { page, problems } = await openWorkbench(context);
   await waitFrames(page, 5);
   let st = await status(page);
   assert.strictEqual(st.project, 'Two-mode flexible structure');
   assert.deepStrictEqual(st.framebuffer, [1280, 800]);
+
+  // An idle page draws at 2 frames per second (web/main.cc), not at every animation frame, and
+  // draws every frame again as soon as the user acts.
+  await page.waitForTimeout(1500);
+  const idle0 = (await status(page)).frames_drawn;
+  await page.waitForTimeout(2000);
+  const idle1 = (await status(page)).frames_drawn;
+  assert.ok(idle1 - idle0 <= 6, `${idle1 - idle0} frames drawn in 2 s of idling`);
+  await page.mouse.move(640, 400);
+  await page.mouse.move(650, 410);
+  await waitFrames(page, 5);
+  const active = (await status(page)).frames_drawn;
+  assert.ok(active - idle1 >= 4, `${active - idle1} frames drawn in the 5 animation frames after a mouse move`);
 
   // File > Open example > statespace_bode.json through the menus.
   await openExample(page, 'statespace_bode.json');
@@ -201,7 +152,7 @@ test('workbench loads, menus work, bad input is reported, project survives reloa
 });
 
 test('a long study runs off the main thread, reports progress and can be cancelled', async () => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const context = await workbench.browser.newContext({ viewport: { width: 1280, height: 800 } });
   const { page, problems } = await openWorkbench(context);
   assert.strictEqual(await page.evaluate(() => self.crossOriginIsolated), true);
   let st = await status(page);
