@@ -1,9 +1,10 @@
 // The Pareto front of the block with a hole (thesis A figure 6-6, issue 6) in the browser against
 // native: the example's `pareto` study reduced to the front (shape ordering only, no true-model
 // points, α sweep, contours or fixed controller; the PDSS model from the 101 × 201 mesh) runs in
-// the browser workbench (Debian's Chromium, the page's own worker threads, a fresh page per run:
-// a page keeps the results of what it ran) and natively (eigenwork-headless), each `--reps` times. Both sides report the front's wall time in the
-// study log ("front (shape ordering): ... evaluations in T s", the PDSS fit is not included);
+// the browser workbench (Debian's Chromium, the page's own worker threads; a fresh page per run,
+// since a page keeps the results of what it ran) and natively (eigenwork-headless), each `--reps`
+// times. Both sides report the front's wall time in the study log ("front (shape ordering): ...
+// evaluations in T s", the PDSS fit is not included);
 // the program prints the medians, evaluations per second and the browser/native ratio (issue 6
 // asks for within 3×), and whether the browser showed live progress while the front ran.
 //
