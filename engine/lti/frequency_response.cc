@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ew::lti {
 
@@ -30,14 +31,16 @@ namespace {
 // Evaluate's elimination workspace, one per thread: the optimizers evaluate millions of
 // frequencies on worker threads, and a malloc per matrix per call made them contend for the
 // allocator's lock (in WASM, whose allocator has one lock, two threads ran 3× slower than one).
+// The shifted matrix is kept row by row (the elimination works on rows) as separate real and
+// imaginary parts: complex arithmetic written out, without the C99 inf/nan recovery of
+// std::complex's operators, which in WASM (no SIMD) made the solve a third of the optimizers'
+// run time.
 struct EvaluateWorkspace {
-  Eigen::MatrixXcd M, X;
-  Eigen::MatrixXd R;
+  Eigen::MatrixXcd X;
+  std::vector<double> re, im, r;  // n × n row-major: Re M, Im M, the magnitude sums R
+  std::vector<double> xre, xim;   // n × m row-major: Re X, Im X
 };
 thread_local EvaluateWorkspace tls_workspace;
-
-// |re| + |im|: LAPACK's pivot magnitude (cabs1 of zgetrf), within √2 of |z|, no square root.
-inline double Abs1(std::complex<double> z) { return std::fabs(z.real()) + std::fabs(z.imag()); }
 
 // a / b by Smith's algorithm (b ≠ 0): a few real operations where the library's complex division
 // (__divdc3, with its scaling and inf/nan cases) was a tenth of the optimizers' run time.
@@ -63,35 +66,84 @@ bool FrequencyResponseEvaluator::SolveShifted(double omega, Eigen::MatrixXcd& X)
   // row at each update), so that a pivot can be recognized as pure rounding noise: then jω is
   // (numerically) a pole. A test against max|M| instead would flag lightly damped poles of
   // high-frequency modes (ζ = 1e-6 at 1e4 rad/s has a true pivot of 2e-6 next to entries of 1e8).
+  // Pivots are compared by |re| + |im| (LAPACK's cabs1, no square root): then |l| ≤ √2.
   EvaluateWorkspace& ws = tls_workspace;
-  Eigen::MatrixXcd& M = ws.M;
-  Eigen::MatrixXd& R = ws.R;
-  M = (-H_).cast<C>();
-  M.diagonal().array() += C(0.0, omega);
-  R = H_.cwiseAbs();
-  R.diagonal().array() += std::fabs(omega);
-  for (long k = 0; k + 1 < n; ++k) {
-    if (Abs1(M(k + 1, k)) > Abs1(M(k, k))) {
-      M.row(k).segment(k, n - k).swap(M.row(k + 1).segment(k, n - k));
-      R.row(k).segment(k, n - k).swap(R.row(k + 1).segment(k, n - k));
-      X.row(k).swap(X.row(k + 1));
+  ws.re.resize(n * n);
+  ws.im.assign(n * n, 0.0);
+  ws.r.resize(n * n);
+  ws.xre.resize(n * m);
+  ws.xim.resize(n * m);
+  double* const re = ws.re.data();
+  double* const im = ws.im.data();
+  double* const r = ws.r.data();
+  double* const xre = ws.xre.data();
+  double* const xim = ws.xim.data();
+  for (long i = 0; i < n; ++i) {
+    for (long j = 0; j < n; ++j) {
+      re[i * n + j] = -H_(i, j);
+      r[i * n + j] = std::fabs(H_(i, j));
     }
-    if (M(k, k) == C(0.0)) continue;  // column already zero below the diagonal or singular
-    const C l = Div(M(k + 1, k), M(k, k));
-    M.row(k + 1).segment(k, n - k) -= l * M.row(k).segment(k, n - k);
-    R.row(k + 1).segment(k, n - k) += std::abs(l) * R.row(k).segment(k, n - k);
-    X.row(k + 1) -= l * X.row(k);
+    im[i * n + i] = omega;
+    r[i * n + i] += std::fabs(omega);
+    for (long j = 0; j < m; ++j) {
+      xre[i * m + j] = X(i, j).real();
+      xim[i * m + j] = X(i, j).imag();
+    }
+  }
+  const auto abs1 = [&](long i, long j) { return std::fabs(re[i * n + j]) + std::fabs(im[i * n + j]); };
+  for (long k = 0; k + 1 < n; ++k) {
+    double* const rk = re + k * n;
+    double* const ik = im + k * n;
+    double* const sk = r + k * n;
+    double* const r1 = rk + n;
+    double* const i1 = ik + n;
+    double* const s1 = sk + n;
+    if (abs1(k + 1, k) > abs1(k, k)) {
+      for (long c = k; c < n; ++c) {
+        std::swap(rk[c], r1[c]);
+        std::swap(ik[c], i1[c]);
+        std::swap(sk[c], s1[c]);
+      }
+      for (long j = 0; j < m; ++j) {
+        std::swap(xre[k * m + j], xre[(k + 1) * m + j]);
+        std::swap(xim[k * m + j], xim[(k + 1) * m + j]);
+      }
+    }
+    if (rk[k] == 0.0 && ik[k] == 0.0) continue;  // column already zero below the diagonal or singular
+    const C l = Div(C(r1[k], i1[k]), C(rk[k], ik[k]));
+    const double lr = l.real(), li = l.imag();
+    const double al = std::sqrt(lr * lr + li * li);  // |l| ≤ √2 (cabs1 pivoting): no overflow
+    for (long c = k; c < n; ++c) {
+      r1[c] -= lr * rk[c] - li * ik[c];
+      i1[c] -= lr * ik[c] + li * rk[c];
+      s1[c] += al * sk[c];
+    }
+    for (long j = 0; j < m; ++j) {
+      const double ar = xre[k * m + j], ai = xim[k * m + j];
+      xre[(k + 1) * m + j] -= lr * ar - li * ai;
+      xim[(k + 1) * m + j] -= lr * ai + li * ar;
+    }
   }
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for (long k = n - 1; k >= 0; --k) {
-    if (std::abs(M(k, k)) <= 16.0 * eps * R(k, k) + std::numeric_limits<double>::min())
+    const C pivot(re[k * n + k], im[k * n + k]);
+    if (std::abs(pivot) <= 16.0 * eps * r[k * n + k] + std::numeric_limits<double>::min())
       return false;  // jω is a pole: the response is unbounded
     for (long j = 0; j < m; ++j) {
-      C s = X(k, j);
-      for (long c = k + 1; c < n; ++c) s -= M(k, c) * X(c, j);
-      X(k, j) = Div(s, M(k, k));
+      double sr = xre[k * m + j], si = xim[k * m + j];
+      for (long c = k + 1; c < n; ++c) {
+        const double mr = re[k * n + c], mi = im[k * n + c];
+        const double yr = xre[c * m + j], yi = xim[c * m + j];
+        sr -= mr * yr - mi * yi;
+        si -= mr * yi + mi * yr;
+      }
+      const C q = Div(C(sr, si), pivot);
+      xre[k * m + j] = q.real();
+      xim[k * m + j] = q.imag();
     }
   }
+  for (long i = 0; i < n; ++i)
+    for (long j = 0; j < m; ++j) X(i, j) = C(xre[i * m + j], xim[i * m + j]);
   return true;
 }
 
@@ -118,9 +170,13 @@ std::complex<double> FrequencyResponseEvaluator::EvaluateEntry(double omega, lon
   Eigen::MatrixXcd& X = tls_workspace.X;
   X = Bt_.col(in).cast<C>();
   if (!SolveShifted(omega, X)) return C(std::numeric_limits<double>::infinity(), 0.0);
-  C g = d;
-  for (long k = 0; k < n; ++k) g += Ct_complex_(out, k) * X(k, 0);
-  return g;
+  double gr = d.real(), gi = d.imag();
+  for (long k = 0; k < n; ++k) {
+    const C c = Ct_complex_(out, k), x = X(k, 0);
+    gr += c.real() * x.real() - c.imag() * x.imag();
+    gi += c.real() * x.imag() + c.imag() * x.real();
+  }
+  return C(gr, gi);
 }
 
 std::pair<double, double> DefaultFrequencyRange(const StateSpace& sys) {

@@ -84,6 +84,11 @@ Eigen::VectorXd BalanceInPlace(Eigen::MatrixXd& a) {
 
 }  // namespace
 
+Eigen::VectorXd BalancingScaling(const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd a = A;
+  return BalanceInPlace(a);
+}
+
 StateSpace Balanced(const StateSpace& sys) {
   StateSpace b = sys;
   if (sys.states() < 2) return b;

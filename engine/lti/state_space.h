@@ -39,6 +39,8 @@ Eigen::VectorXcd Poles(const Eigen::MatrixXd& A);
 /// ones: balanced, their eigenvalues and Hamiltonian tests are accurate to rounding relative to
 /// |λ| instead of to ‖A‖.
 StateSpace Balanced(const StateSpace& sys);
+/// The diagonal of that T for a square A (ones for n < 2).
+Eigen::VectorXd BalancingScaling(const Eigen::MatrixXd& A);
 
 /// Natural frequency |λ| and damping ratio −Re(λ)/|λ| of a pole (ζ = 1 for λ = 0 by convention,
 /// because a pole at the origin does not ring).

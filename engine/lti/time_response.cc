@@ -13,13 +13,17 @@ DiscreteStateSpace DiscretizeZoh(const StateSpace& sys, double h) {
   sys.Validate("sys");
   if (!(h > 0) || !std::isfinite(h)) throw InputError("h", "a positive sample time [s]", std::to_string(h));
   const long n = sys.states(), m = sys.inputs();
+  // exp([A B; 0 0] h) of the balanced model (x = T x̃, T diagonal in powers of 2: exact), mapped
+  // back to the states of sys. Padé scaling and squaring on an unbalanced structural loop (ω² ~ 1e8
+  // beside gains ~1e-10) lost a tenth of the step response of the block with a hole.
+  const Eigen::VectorXd t = BalancingScaling(sys.A);
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
-  M.topLeftCorner(n, n) = sys.A * h;
-  M.topRightCorner(n, m) = sys.B * h;
-  Eigen::MatrixXd E = M.exp();
+  M.topLeftCorner(n, n) = t.cwiseInverse().asDiagonal() * sys.A * t.asDiagonal() * h;
+  M.topRightCorner(n, m) = t.cwiseInverse().asDiagonal() * sys.B * h;
+  const Eigen::MatrixXd E = M.exp();
   DiscreteStateSpace d;
-  d.Phi = E.topLeftCorner(n, n);
-  d.Gamma = E.topRightCorner(n, m);
+  d.Phi = t.asDiagonal() * E.topLeftCorner(n, n) * t.cwiseInverse().asDiagonal();
+  d.Gamma = t.asDiagonal() * E.topRightCorner(n, m);
   d.C = sys.C;
   d.D = sys.D;
   d.h = h;

@@ -41,6 +41,29 @@ TEST(TimeResponse, SecondOrderOvershootClosedForm) {
   EXPECT_NEAR(s.peak_time, M_PI / (wn * std::sqrt(1 - z * z)), 1e-3);
 }
 
+TEST(TimeResponse, BadlyScaledRealizationGivesTheClosedForm) {
+  // The block with a hole's closed loop mixes ω² ~ 1e8 with gains ~1e-10 (thesis A §6-5), and
+  // the matrix exponential of such an unbalanced model was wrong by 10 % of the step
+  // (overshoot 50.6 % instead of 39.3 % at the Pareto optimum). Here: ωn = 2e4 rad/s, ζ = 0.05,
+  // in the state basis x' = diag(1e-9, 1e5) x, against y(t) = 1 − e^{−ζωn t}(cos ωd t + ζ/√(1−ζ²) sin ωd t).
+  const double wn = 2e4, z = 0.05, wd = wn * std::sqrt(1 - z * z);
+  const Eigen::Vector2d t(1e-9, 1e5);
+  StateSpace g{(Eigen::MatrixXd(2, 2) << 0, 1, -wn * wn, -2 * z * wn).finished(),
+               (Eigen::MatrixXd(2, 1) << 0, wn * wn).finished(),
+               (Eigen::MatrixXd(1, 2) << 1, 0).finished(), Eigen::MatrixXd::Zero(1, 1)};
+  g.A = t.asDiagonal().inverse() * g.A * t.asDiagonal();
+  g.B = t.asDiagonal().inverse() * g.B;
+  g.C = g.C * t.asDiagonal();
+  TimeResponse r = StepResponse(g, 40.0 / wn, 4000);
+  double worst = 0.0;
+  for (size_t k = 0; k < r.t.size(); ++k) {
+    const double x = r.t[k];
+    const double exact = 1 - std::exp(-z * wn * x) * (std::cos(wd * x) + z / std::sqrt(1 - z * z) * std::sin(wd * x));
+    worst = std::max(worst, std::fabs(r.y[k] - exact));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(TimeResponse, TwoMassLoopStepAndDisturbanceSettle) {
   // Thesis A figure 5-8 setting (true model, Table 5-1 column 1 controller). The thesis gives no
   // step-response numbers, so only the final values (closed forms) and settling are asserted.
