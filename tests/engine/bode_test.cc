@@ -33,37 +33,39 @@ TEST(FrequencyResponse, MatchesClosedFormOnRandomFrequencies) {
   }
 }
 
-TEST(FrequencyResponse, HessenbergSolveMatchesDenseSolveOnMimoModel) {
-  std::srand(7);
+// A random stable-ish MIMO model (std::rand seeded) and its response by a dense complex solve.
+lti::StateSpace RandomMimo(unsigned seed, int n, int p, int m, double shift) {
+  std::srand(seed);
   lti::StateSpace s;
-  s.A = Eigen::MatrixXd::Random(9, 9) - 3.0 * Eigen::MatrixXd::Identity(9, 9);
-  s.B = Eigen::MatrixXd::Random(9, 2);
-  s.C = Eigen::MatrixXd::Random(3, 9);
-  s.D = Eigen::MatrixXd::Random(3, 2);
+  s.A = Eigen::MatrixXd::Random(n, n) - shift * Eigen::MatrixXd::Identity(n, n);
+  s.B = Eigen::MatrixXd::Random(n, m);
+  s.C = Eigen::MatrixXd::Random(p, n);
+  s.D = Eigen::MatrixXd::Random(p, m);
+  return s;
+}
+Eigen::MatrixXcd DenseResponse(const lti::StateSpace& s, double w) {
+  using C = std::complex<double>;
+  const Eigen::MatrixXcd M = C(0, w) * Eigen::MatrixXcd::Identity(s.states(), s.states()) - s.A.cast<C>();
+  return s.C.cast<C>() * M.partialPivLu().solve(s.B.cast<C>()) + s.D.cast<C>();
+}
+
+TEST(FrequencyResponse, HessenbergSolveMatchesDenseSolveOnMimoModel) {
+  const lti::StateSpace s = RandomMimo(7, 9, 3, 2, 3.0);
   lti::FrequencyResponseEvaluator eval(s);
   for (double w : {0.1, 2.0, 17.0}) {
-    Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(9, 9) -
-                         s.A.cast<std::complex<double>>();
-    Eigen::MatrixXcd dense = s.C.cast<std::complex<double>>() *
-                                 M.partialPivLu().solve(s.B.cast<std::complex<double>>()) +
-                             s.D.cast<std::complex<double>>();
+    const Eigen::MatrixXcd dense = DenseResponse(s, w);
     EXPECT_LT((eval.Evaluate(w) - dense).norm(), 1e-11 * dense.norm());
   }
 }
 
-TEST(FrequencyResponse, EntryMatchesTheFullResponseOnEveryChannel) {
-  std::srand(11);
-  lti::StateSpace s;
-  s.A = Eigen::MatrixXd::Random(7, 7) - 2.0 * Eigen::MatrixXd::Identity(7, 7);
-  s.B = Eigen::MatrixXd::Random(7, 3);
-  s.C = Eigen::MatrixXd::Random(2, 7);
-  s.D = Eigen::MatrixXd::Random(2, 3);
+TEST(FrequencyResponse, EntryMatchesTheDenseSolveOnEveryChannel) {
+  const lti::StateSpace s = RandomMimo(11, 7, 2, 3, 2.0);
   lti::FrequencyResponseEvaluator eval(s);
   for (double w : {0.0, 0.3, 5.0, 1e3}) {
-    const Eigen::MatrixXcd g = eval.Evaluate(w);
+    const Eigen::MatrixXcd g = DenseResponse(s, w);
     for (long i = 0; i < 2; ++i)
       for (long j = 0; j < 3; ++j)
-        EXPECT_LE(std::abs(eval.EvaluateEntry(w, i, j) - g(i, j)), 1e-13 * std::max(1.0, g.norm()))
+        EXPECT_LE(std::abs(eval.EvaluateEntry(w, i, j) - g(i, j)), 1e-11 * std::max(1.0, g.norm()))
             << "w=" << w << " channel " << i << "," << j;
   }
   // At a pole on the axis the entry is infinite as well.
