@@ -11,7 +11,16 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-set(EIGENWORK_CACHE "${CMAKE_SOURCE_DIR}/.cache" CACHE PATH "Downloaded sources and WASM builds")
+# Downloaded source packages and the WASM dependency builds live outside the clone, shared by every
+# clone of the machine (scripts/cache-dir.sh picks the same folder; the Makefile passes it).
+if(DEFINED ENV{EIGENWORK_CACHE})
+  set(EW_DEFAULT_CACHE "$ENV{EIGENWORK_CACHE}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(EW_DEFAULT_CACHE "$ENV{XDG_CACHE_HOME}/eigenwork")
+else()
+  set(EW_DEFAULT_CACHE "$ENV{HOME}/.cache/eigenwork")
+endif()
+set(EIGENWORK_CACHE "${EW_DEFAULT_CACHE}" CACHE PATH "Downloaded sources and WASM builds")
 set(IMGUI_SRC "${EIGENWORK_CACHE}/src/imgui" CACHE PATH "Dear ImGui sources (Debian source package)")
 
 option(EIGENWORK_BUILD_TESTS "Build the tests" ON)

@@ -1,5 +1,6 @@
 # eigenwork: `make run` serves the browser workbench, `make test` runs every test. Both install
-# what is missing first (scripts/install-deps.sh, as root through apt-get).
+# what is missing first (scripts/install-deps.sh, as root through apt-get): `make run` only what
+# the page needs, `make test` everything.
 SHELL := /bin/bash
 NATIVE := build/native
 WASM := build/wasm
@@ -7,26 +8,67 @@ JOBS ?= $(shell nproc)
 PORT ?= 8080
 export NODE_PATH := /usr/share/nodejs
 
-.PHONY: all deps build native web test test-native test-wasm test-e2e run desktop validate bench clean
+# Caches outside the clone, shared by every clone of this machine (and so by CI's fresh clones):
+# source packages, the WASM dependency builds and ccache's compiler cache (native and, through
+# emcc's compiler wrapper, WebAssembly). Paths are hashed relative to the clone (CCACHE_BASEDIR).
+EW_CACHE := $(shell bash scripts/cache-dir.sh)
+export EIGENWORK_CACHE := $(EW_CACHE)
+export CCACHE_DIR ?= $(EW_CACHE)/ccache
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_MAXSIZE ?= 10G
+export EM_COMPILER_WRAPPER := ccache
+# Ninja's progress line: finished/total, percentage, elapsed seconds.
+export NINJA_STATUS := [%f/%t %p %es] 
+CMAKE_COMMON := -G Ninja -DCMAKE_BUILD_TYPE=Release -DEIGENWORK_CACHE=$(EW_CACHE)
+STEP := bash scripts/step.sh
+# How long each step takes on this 2-core machine, cold (empty caches) / warm (a fresh clone after
+# another one was built); measured, README "Set up and run".
+T_DEPS_WEB := TBD
+T_DEPS := TBD
+T_CONFIGURE := TBD
+T_NATIVE := TBD
+T_WASM_DEPS := TBD
+T_WASM := TBD
+T_WEB_APP := TBD
+T_TESTS := TBD
+
+.PHONY: all deps deps-web build native web web-app test test-native test-wasm test-e2e run desktop \
+        validate bench clean
 
 all: build
 
 deps:
-	@bash scripts/install-deps.sh
+	@$(STEP) 1/7 "packages: compilers, libraries, GUI, test and reference tools" "$(T_DEPS)" bash scripts/install-deps.sh all
 
+deps-web:
+	@$(STEP) 1/3 "packages the browser workbench needs" "$(T_DEPS_WEB)" bash scripts/install-deps.sh web
+
+# The whole native tree: engine, UI, headless runner, tests and benchmarks.
 native: deps
-	@cmake -S . -B $(NATIVE) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-	cmake --build $(NATIVE) -j$(JOBS)
+	@$(STEP) 2/7 "configure the native build" "$(T_CONFIGURE)" \
+	  cmake -S . -B $(NATIVE) $(CMAKE_COMMON) -DCMAKE_C_COMPILER_LAUNCHER=ccache \
+	    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DEIGENWORK_BUILD_TESTS=ON -DEIGENWORK_BUILD_BENCH=ON
+	@$(STEP) 3/7 "build native: engine, UI, headless runner, tests, benchmarks" "$(T_NATIVE)" cmake --build $(NATIVE) -j$(JOBS)
 
+# The whole WebAssembly tree: the page, the engine tests under node, the cross-build benchmarks.
 web: deps
-	@bash scripts/build-wasm-deps.sh
-	@emcmake cmake -S . -B $(WASM) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-	cmake --build $(WASM) -j$(JOBS)
+	@$(STEP) 4/7 "build the WASM dependencies: NLopt, CSDP, Eigen's BLAS/LAPACK" "$(T_WASM_DEPS)" bash scripts/build-wasm-deps.sh
+	@$(STEP) 5/7 "configure the WASM build" "$(T_CONFIGURE)" \
+	  emcmake cmake -S . -B $(WASM) $(CMAKE_COMMON) -DEIGENWORK_BUILD_TESTS=ON -DEIGENWORK_BUILD_BENCH=ON
+	@$(STEP) 6/7 "build WASM: page, engine tests, benchmarks" "$(T_WASM)" cmake --build $(WASM) -j$(JOBS)
+
+# The page alone (build/web): what `make run` needs.
+web-app: deps-web
+	@$(STEP) 2/3 "build the WASM dependencies: NLopt, CSDP, Eigen's BLAS/LAPACK" "$(T_WASM_DEPS)" bash scripts/build-wasm-deps.sh
+	@$(STEP) 3/3 "build the browser workbench (build/web)" "$(T_WEB_APP)" bash -c '\
+	  emcmake cmake -S . -B $(WASM) $(CMAKE_COMMON) -DEIGENWORK_BUILD_TESTS=OFF \
+	    -DEIGENWORK_BUILD_BENCH=OFF >/dev/null && cmake --build $(WASM) -j$(JOBS) --target eigenwork_web'
 
 build: native web
 
 test: build
-	@bash scripts/run-tests.sh $(NATIVE) $(WASM)
+	@$(STEP) 7/7 "run the tests: native, WASM under node, browser end-to-end" "$(T_TESTS)" \
+	  bash scripts/run-tests.sh $(NATIVE) $(WASM)
 
 test-native: native
 	ctest --test-dir $(NATIVE) --output-on-failure -j$(JOBS)
@@ -37,7 +79,7 @@ test-wasm: web
 test-e2e: web
 	cd tests/e2e && node --test
 
-run: web
+run: web-app
 	python3 web/serve.py --dir build/web --port $(PORT)
 
 desktop: native

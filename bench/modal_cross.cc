@@ -25,6 +25,7 @@
 #include "modal/modal_analysis.h"
 #include "sparse/matrix_market.h"
 #include "structure/block_with_hole.h"
+#include "support/paths.h"
 
 namespace {
 
@@ -114,7 +115,7 @@ void RunScipy(const std::vector<Exported>& cases) {
     return;
   }
   std::ostringstream cmd;
-  cmd << python << " " << EW_SOURCE_DIR << "/bench/modal_cross_scipy.py 1";
+  cmd << python << " " << ew_test::SourcePath("") << "/bench/modal_cross_scipy.py 1";
   char sigma[64];
   for (const auto& c : cases) {
     std::snprintf(sigma, sizeof sigma, "%.17g", c.sigma);

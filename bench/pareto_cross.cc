@@ -18,6 +18,7 @@
 #include "cso/pareto.h"
 #include "cso/plant_family.h"
 #include "io/project.h"
+#include "support/paths.h"
 
 int Run(int argc, char** argv);
 
@@ -36,7 +37,7 @@ int Run(int argc, char** argv) {
   double from = 5, to = 85, step = 1;
   bool print = false, integrated = false;
   int starts = 1, threads = 2;
-  std::string file = EW_SOURCE_DIR "/assets/examples/block_with_hole.json";
+  std::string file = ew_test::SourcePath("/assets/examples/block_with_hole.json");
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--mesh") && i + 2 < argc) {
       nx = std::atoi(argv[++i]);

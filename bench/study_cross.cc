@@ -8,10 +8,11 @@
 #include "cross_timing.h"
 #include "io/project.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 int main() {
   const ew::io::Project p =
-      ew::io::LoadProjectFile(EW_SOURCE_DIR "/assets/examples/two_mass_loop.json");
+      ew::io::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass_loop.json"));
   const ew::StudySpec* spec = p.FindStudy("loop_analysis");
   if (!spec) {
     std::fprintf(stderr, "two_mass_loop.json: no study loop_analysis\n");

@@ -1,5 +1,5 @@
 # Third-party libraries, all from Debian packages (native) or built from Debian source packages
-# into .cache/ (WASM; scripts/build-wasm-deps.sh). Nothing third-party lives in the repository.
+# into EIGENWORK_CACHE (WASM; scripts/build-wasm-deps.sh). Nothing third-party lives in the repository.
 
 if(EIGENWORK_WASM)
   set(EIGENWORK_WASM_PREFIX "${EIGENWORK_CACHE}/wasm/prefix")

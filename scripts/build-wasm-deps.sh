@@ -1,26 +1,36 @@
 #!/usr/bin/env bash
 # Builds the libraries the WASM build needs from Debian source tarballs (fetched by
-# install-deps.sh) into .cache/wasm/. Idempotent: a library is rebuilt only when its stamp (which
-# records the flags it was built with, and checksums of our own sources it includes) is missing
-# or differs.
+# install-deps.sh) into CACHE/wasm/ (scripts/cache-dir.sh: outside the clone, shared by every clone
+# of the machine). Idempotent: a library is rebuilt only when its stamp is missing or differs. The
+# stamp records the source package's tarball (its version), the compiler's version, the flags, and
+# checksums of our own sources it includes. Compilations go through ccache when
+# EM_COMPILER_WRAPPER=ccache (the Makefile sets it).
 #
 # Everything is compiled with -pthread: the browser workbench runs studies on worker threads
 # (shared memory), and wasm-ld refuses to link objects without the atomics feature into it.
 # Objects built this way link into the single-threaded node test programs as well.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-CACHE=${EIGENWORK_CACHE:-$PWD/.cache}
+CACHE=$(bash scripts/cache-dir.sh)
 export NODE_PATH=/usr/share/nodejs   # emcc's optimizer needs Debian's acorn (TOOLCHAIN.md #1)
 PREFIX="$CACHE/wasm/prefix"
 WASM_FLAGS="-O2 -pthread"
 mkdir -p "$PREFIX/lib" "$PREFIX/stamps"
+# One build at a time: the prefix is shared by every clone of the machine.
+exec 9>"$CACHE/wasm/.lock"
+flock 9
 
-# up_to_date NAME [KEY]: true when NAME was built with the current flags (and KEY, for libraries
-# that also depend on files of this repository: their checksums).
-up_to_date() { [ -f "$PREFIX/stamps/$1" ] && [ "$(cat "$PREFIX/stamps/$1")" = "$WASM_FLAGS${2:+ $2}" ]; }
-stamp() { echo "$WASM_FLAGS${2:+ $2}" > "$PREFIX/stamps/$1"; }
+EMCC_VERSION=$(emcc --version | head -n1)
+# origin FOLDER: the tarball CACHE/src/FOLDER was unpacked from (install-deps.sh writes it).
+origin() { cat "$CACHE/src/$1/.orig"; }
+# up_to_date NAME KEY: true when NAME was built with the current compiler, flags and KEY (the
+# source tarballs, and checksums of files of this repository it includes).
+key() { echo "$EMCC_VERSION | $WASM_FLAGS | $1"; }
+up_to_date() { [ -f "$PREFIX/stamps/$1" ] && [ "$(cat "$PREFIX/stamps/$1")" = "$(key "$2")" ]; }
+stamp() { key "$2" > "$PREFIX/stamps/$1"; }
 
-if ! up_to_date nlopt || [ ! -f "$PREFIX/lib/libnlopt.a" ]; then
+NLOPT_KEY="$(origin nlopt)"
+if ! up_to_date nlopt "$NLOPT_KEY" || [ ! -f "$PREFIX/lib/libnlopt.a" ]; then
   echo "build-wasm-deps: building NLopt for WASM ($WASM_FLAGS)"
   rm -rf "$CACHE/wasm/nlopt-build"; mkdir -p "$CACHE/wasm/nlopt-build"
   (cd "$CACHE/wasm/nlopt-build" && \
@@ -29,7 +39,7 @@ if ! up_to_date nlopt || [ ! -f "$PREFIX/lib/libnlopt.a" ]; then
      -DBUILD_SHARED_LIBS=OFF -DNLOPT_PYTHON=OFF -DNLOPT_OCTAVE=OFF -DNLOPT_MATLAB=OFF \
      -DNLOPT_GUILE=OFF -DNLOPT_SWIG=OFF -DNLOPT_TESTS=OFF -DNLOPT_FORTRAN=OFF >/dev/null && \
    emmake make -j"$(nproc)" >/dev/null && emmake make install >/dev/null)
-  stamp nlopt
+  stamp nlopt "$NLOPT_KEY"
 fi
 
 # ------------------------------------------------------------------------------------------------
@@ -62,7 +72,7 @@ for need in "$EIGEN_SRC/blas/double.cpp" "$EIGEN_SRC/lapack/double.cpp" "$CSDP_S
 done
 sums() { sha1sum "$@" | cut -c1-12 | tr '\n' ' ' | sed 's/ $//'; }
 
-EIGEN_KEY="-DNDEBUG $(sums scripts/wasm-deps/lapack_dtrtri.cc)"
+EIGEN_KEY="$(origin eigen3) -DNDEBUG $(sums scripts/wasm-deps/lapack_dtrtri.cc)"
 if ! up_to_date eigen-blas-lapack "$EIGEN_KEY" || [ ! -f "$PREFIX/lib/libeigen_blas.a" ] \
    || [ ! -f "$PREFIX/lib/libeigen_lapack.a" ]; then
   echo "build-wasm-deps: building Eigen's BLAS and LAPACK for WASM ($WASM_FLAGS -DNDEBUG)"
@@ -82,7 +92,7 @@ if ! up_to_date eigen-blas-lapack "$EIGEN_KEY" || [ ! -f "$PREFIX/lib/libeigen_b
 fi
 
 CSDP_DEFS="-DNDEBUG -Ddgemm_=ew_csdp_dgemm_ -Ddgemv_=ew_csdp_dgemv_ -Ddpotrf_=ew_csdp_dpotrf_ -Ddpotrs_=ew_csdp_dpotrs_"
-CSDP_KEY="$CSDP_DEFS $(sums scripts/wasm-deps/csdp_blas_bridge.cc)"
+CSDP_KEY="$(origin csdp) $CSDP_DEFS $(sums scripts/wasm-deps/csdp_blas_bridge.cc)"
 if ! up_to_date csdp "$CSDP_KEY" || [ ! -f "$PREFIX/lib/libsdp.a" ]; then
   echo "build-wasm-deps: building CSDP for WASM ($WASM_FLAGS)"
   B="$CACHE/wasm/csdp-build"

@@ -1,23 +1,39 @@
 #!/usr/bin/env bash
-# Installs everything eigenwork needs on a fresh Debian 12 machine. Idempotent: packages that are
+# Installs what eigenwork needs on a fresh Debian 12 machine. Idempotent: packages that are
 # already present are skipped, source tarballs already in the cache are not fetched again.
-# Called by `make run`, `make test`, `make build`; safe to run by hand as root.
+#
+#   install-deps.sh web    what the browser workbench needs (make run): emscripten, the
+#                          header-only libraries, the source packages built for WASM
+#   install-deps.sh all    everything (make test, make build): native libraries, GUI, test and
+#                          reference tools (GoogleTest, Chromium, Octave, SciPy)
+#
+# Safe to run by hand as root. The cache of source tarballs lives outside the clone
+# (scripts/cache-dir.sh), so that a fresh clone reuses it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-CACHE=${EIGENWORK_CACHE:-$PWD/.cache}
+PROFILE=${1:-all}
+CACHE=$(bash scripts/cache-dir.sh)
 mkdir -p "$CACHE/src"
 
-PKGS=(
-  build-essential cmake pkg-config ninja-build
-  libeigen3-dev libspectra-dev coinor-libipopt-dev libnlopt-cxx-dev nlohmann-json3-dev
-  libsdp-dev libsuitesparse-dev
-  libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+WEB_PKGS=(
+  cmake ninja-build ccache pkg-config
+  libeigen3-dev libspectra-dev nlohmann-json3-dev libstb-dev
   emscripten binaryen
-  chromium fonts-dejavu-core
-  python3 python3-scipy dpkg-dev xz-utils
+  python3 dpkg-dev xz-utils
+)
+ALL_PKGS=(
+  "${WEB_PKGS[@]}" build-essential
+  coinor-libipopt-dev libnlopt-cxx-dev libsdp-dev libsuitesparse-dev
+  libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  chromium fonts-dejavu-core python3-scipy
   octave octave-control  # reference for tests/engine/lti_octave_test.cc and bench/hinf_cross.cc
 )
+case "$PROFILE" in
+  web) PKGS=("${WEB_PKGS[@]}") ;;
+  all) PKGS=("${ALL_PKGS[@]}") ;;
+  *) echo "install-deps: unknown profile '$PROFILE' (expected web or all)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${PKGS[@]}"; do
@@ -55,11 +71,14 @@ if [ ${#missing_src[@]} -gt 0 ]; then
     have_orig "$p" || { echo "$log" >&2; echo "install-deps: could not fetch the source package $p" >&2; exit 1; }
   done
 fi
-# unpack PACKAGE FOLDER: the orig tarball of PACKAGE into .cache/src/FOLDER (once).
+# unpack PACKAGE FOLDER: the orig tarball of PACKAGE into CACHE/src/FOLDER, again when the
+# tarball (its version) changed; FOLDER/.orig names the tarball it came from.
 unpack() {
-  [ -d "$CACHE/src/$2" ] && return 0
-  rm -rf "$CACHE/src/$2.tmp"; mkdir -p "$CACHE/src/$2.tmp"
-  tar -xf "$(ls "$CACHE"/src/"$1"_*.orig.tar.* | head -n1)" -C "$CACHE/src/$2.tmp" --strip-components=1
+  local tarball; tarball=$(ls "$CACHE"/src/"$1"_*.orig.tar.* | sort -V | tail -n1)
+  [ -f "$CACHE/src/$2/.orig" ] && [ "$(cat "$CACHE/src/$2/.orig")" = "$(basename "$tarball")" ] && return 0
+  rm -rf "$CACHE/src/$2" "$CACHE/src/$2.tmp"; mkdir -p "$CACHE/src/$2.tmp"
+  tar -xf "$tarball" -C "$CACHE/src/$2.tmp" --strip-components=1
+  basename "$tarball" > "$CACHE/src/$2.tmp/.orig"
   mv "$CACHE/src/$2.tmp" "$CACHE/src/$2"
 }
 unpack imgui imgui
@@ -68,7 +87,7 @@ unpack coinor-csdp csdp
 unpack eigen3 eigen3
 
 # Browser-test driver: playwright-core pinned by package-lock.json; Debian's chromium is the browser.
-if [ -f tests/e2e/package.json ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
+if [ "$PROFILE" = all ] && [ -f tests/e2e/package.json ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
   (cd tests/e2e && npm ci --no-audit --no-fund --silent)
 fi
-echo "install-deps: ok"
+echo "install-deps: ok ($PROFILE)"

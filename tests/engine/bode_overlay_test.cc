@@ -10,11 +10,12 @@
 
 #include "io/project.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kTwoMass = EW_SOURCE_DIR "/assets/examples/two_mass.json";
+const std::string kTwoMass = ew_test::SourcePath("/assets/examples/two_mass.json");
 
 // Thesis A eq. (2-14): k = f0 + f1 (m − a) + f2/2 (m − a)², f0 = 900, f1 = 700, f2 = −2000, a = 1.
 double Stiffness(double m) { return 900 + 700 * (m - 1) - 1000 * (m - 1) * (m - 1); }
@@ -126,7 +127,7 @@ TEST(BodeOverlay, ExplicitValuesGiveTheSameResponsesAsTheRange) {
 std::string OverlayError(const std::string& overlay, const std::string& model_type = "lumped") {
   io::Json doc = io::Json::parse(io::ReadTextFile(kTwoMass));
   if (model_type == "statespace")
-    doc = io::Json::parse(io::ReadTextFile(EW_SOURCE_DIR "/assets/examples/statespace_bode.json"));
+    doc = io::Json::parse(io::ReadTextFile(ew_test::SourcePath("/assets/examples/statespace_bode.json")));
   for (auto& s : doc["studies"])
     if (s["type"] == "bode") s["settings"]["overlay"] = io::Json::parse(overlay);
   try {

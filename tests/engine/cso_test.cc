@@ -16,11 +16,12 @@
 #include "lti/tunable.h"
 #include "lti/two_mass_plant.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kTwoMass = EW_SOURCE_DIR "/assets/examples/two_mass.json";
+const std::string kTwoMass = ew_test::SourcePath("/assets/examples/two_mass.json");
 
 const io::StructuralModel& Model() {
   static const io::Project p = io::LoadProjectFile(kTwoMass);

@@ -10,11 +10,12 @@
 #include "io/structural_model.h"
 #include "structure/block_with_hole.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 void ExpectAllReferencesReproduced(const std::string& file) {
   io::Project p = io::LoadProjectFile(kExamples + file);

@@ -11,11 +11,12 @@
 #include "lti/frequency_response.h"
 #include "lti/two_mass_plant.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kExample = EW_SOURCE_DIR "/assets/examples/two_mass_loop.json";
+const std::string kExample = ew_test::SourcePath("/assets/examples/two_mass_loop.json");
 
 StudyResult RunExample() {
   io::Project p = io::LoadProjectFile(kExample);

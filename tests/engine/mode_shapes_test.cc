@@ -10,11 +10,12 @@
 #include "io/project.h"
 #include "structure/block_with_hole.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 // Polylines of a layer (NaN-separated) as index ranges [begin, end).
 std::vector<std::pair<size_t, size_t>> Polylines(const ShapeLayer& l) {

@@ -9,11 +9,12 @@
 #include "io/project.h"
 #include "structure/block_with_hole.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew::io {
 namespace {
 
-const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 Json Example(const std::string& file) { return Json::parse(ReadTextFile(kExamples + file)); }
 

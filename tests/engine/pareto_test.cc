@@ -19,11 +19,12 @@
 #include "cso/plant_family.h"
 #include "io/project.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 cso::PlantFamily BlockPdss(const std::string& file) {
   const io::Project project = io::LoadProjectFile(kExamples + file);

@@ -6,11 +6,12 @@
 
 #include "io/project.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kExamples = EW_SOURCE_DIR "/assets/examples/";
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 bool HasLog(const StudyResult& r, const std::string& text) {
   for (const auto& l : r.log)

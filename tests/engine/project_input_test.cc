@@ -10,12 +10,13 @@
 
 #include "io/project.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kCorpus = EW_SOURCE_DIR "/tests/corpus";
+const std::string kCorpus = ew_test::SourcePath("/tests/corpus");
 
 std::string ErrorOf(const std::string& text, const std::string& name) {
   try {
@@ -86,7 +87,7 @@ void ExpectParsesOrReports(const std::string& text, const std::string& what) {
 }
 
 TEST(ProjectInput, DamagedExamplesNeverCrash) {
-  for (const auto& e : fs::directory_iterator(EW_SOURCE_DIR "/assets/examples")) {
+  for (const auto& e : fs::directory_iterator(ew_test::SourcePath("/assets/examples"))) {
     if (e.path().extension() != ".json") continue;
     const std::string text = io::ReadTextFile(e.path().string());
     const std::string name = e.path().filename().string();

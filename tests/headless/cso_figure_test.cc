@@ -8,11 +8,12 @@
 #include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kAssets = EW_SOURCE_DIR "/assets";
+const std::string kAssets = ew_test::SourcePath("/assets");
 
 using test::ColouredPixels;
 

@@ -12,11 +12,12 @@
 #include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kAssets = EW_SOURCE_DIR "/assets";
+const std::string kAssets = ew_test::SourcePath("/assets");
 
 using test::ColouredPixels;
 using test::NearColor;
@@ -69,7 +70,7 @@ TEST(HeadlessCli, RunWritesResultsJsonAndPng) {
   namespace fs = std::filesystem;
   fs::path out = fs::temp_directory_path() / "eigenwork_cli_test";
   fs::remove_all(out);
-  std::string cmd = std::string(EW_HEADLESS_BIN) + " run " + kAssets +
+  std::string cmd = ew_test::HeadlessBin() + " run " + kAssets +
                     "/examples/statespace_bode.json --study bode --out " + out.string() + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out / "results.json");
@@ -87,7 +88,7 @@ TEST(HeadlessCli, BadInputExitsNonZeroWithTheJsonPath) {
   fs::path bad = fs::temp_directory_path() / "eigenwork_bad_mass.json";
   std::ofstream(bad) << R"({"eigenwork": 1, "name": "x", "model": {"type": "statespace",
     "A": [[0, 1], [-1, -0.1]], "B": [[0], [1]], "C": [[1, 0, 3]]}})";
-  std::string cmd = std::string(EW_HEADLESS_BIN) + " run " + bad.string() + " --out /tmp/ew_bad 2> " +
+  std::string cmd = ew_test::HeadlessBin() + " run " + bad.string() + " --out /tmp/ew_bad 2> " +
                     (fs::temp_directory_path() / "ew_bad_err.txt").string();
   int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0);

@@ -18,11 +18,12 @@
 #include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
-const std::string kAssets = EW_SOURCE_DIR "/assets";
+const std::string kAssets = ew_test::SourcePath("/assets");
 
 using test::NearColor;
 using test::PixelAt;
@@ -194,7 +195,7 @@ TEST(HeadlessModeShapes, RunWritesTheModeShapesPng) {
   namespace fs = std::filesystem;
   fs::path out = fs::temp_directory_path() / "eigenwork_mode_shapes_test";
   fs::remove_all(out);
-  std::string cmd = std::string(EW_HEADLESS_BIN) + " run " + kAssets + "/examples/five_dof.json --study modal --out " +
+  std::string cmd = ew_test::HeadlessBin() + " run " + kAssets + "/examples/five_dof.json --study modal --out " +
                     out.string() + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out / "results.json");

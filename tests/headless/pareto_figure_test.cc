@@ -10,12 +10,13 @@
 #include "pixels.h"
 #include "renderer.h"
 #include "study/study.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kAssets = EW_SOURCE_DIR "/assets";
+const std::string kAssets = ew_test::SourcePath("/assets");
 
 using test::ColouredPixels;
 

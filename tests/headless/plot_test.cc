@@ -8,6 +8,7 @@
 
 #include "plot/plot.h"
 #include "renderer.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
@@ -86,7 +87,7 @@ TEST(PlotRender, EveryItemKindLandsWhereTheDataSays) {
   p.x_limits = std::make_pair(0.0, 5.0);
   p.y_limits = std::make_pair(-0.5, 5.0);
   fig.panels = {p};
-  headless::Image img = headless::RenderFigure(fig, 700, 500, EW_SOURCE_DIR "/assets");
+  headless::Image img = headless::RenderFigure(fig, 700, 500, ew_test::SourcePath("/assets"));
   if (const char* dump = std::getenv("EW_DUMP_GALLERY")) headless::WritePng(img, dump);
   ASSERT_EQ(img.plots.size(), 1u);
   const plot::PlotInfo& info = img.plots[0];

@@ -9,12 +9,13 @@
 
 #include "io/project.h"
 #include "renderer.h"
+#include "support/paths.h"
 
 namespace ew {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kAssets = EW_SOURCE_DIR "/assets";
+const std::string kAssets = ew_test::SourcePath("/assets");
 
 std::string WriteCoarseBlock() {
   io::Json doc = io::Json::parse(io::ReadTextFile(kAssets + "/examples/block_with_hole.json"));
