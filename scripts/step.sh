@@ -6,24 +6,31 @@
 set -uo pipefail
 pos=$1 what=$2 usual=$3; shift 3
 start=$(date +%s)
-printf '\n\033[1m[%s] %s\033[0m  (usually %s)\n' "$pos" "$what" "$usual"
+bold='' plain=''
+if [ -t 1 ]; then bold=$'\033[1m' plain=$'\033[0m'; fi
+printf '\n%s[%s] %s%s  (usually %s)\n' "$bold" "$pos" "$what" "$plain" "$usual"
+# counts HIT MISS of ccache's statistics (the difference before/after is this step's).
+counts() {
+  ccache --print-stats 2>/dev/null | awk -F'\t' '
+    $1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" {h += $2}
+    $1 == "cache_miss" {m += $2} END {print h + 0, m + 0}'
+}
 cache_report=0
 if [[ $what == build* ]] && command -v ccache >/dev/null; then
   cache_report=1
-  ccache --zero-stats >/dev/null 2>&1 || true
+  read -r hit0 miss0 < <(counts)
 fi
 "$@"; rc=$?
 secs=$(( $(date +%s) - start ))
 took=$(printf '%dm%02ds' $((secs / 60)) $((secs % 60)))
 if [ $cache_report -eq 1 ]; then
-  stats=$(ccache --print-stats 2>/dev/null)
-  hit=$(awk -F'\t' '$1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" {s += $2} END {print s + 0}' <<<"$stats")
-  miss=$(awk -F'\t' '$1 == "cache_miss" {print $2 + 0}' <<<"$stats")
-  [ -n "$miss" ] && took="$took; compiler cache: $hit of $((hit + miss)) compilations served"
+  read -r hit1 miss1 < <(counts)
+  hit=$((hit1 - hit0)) miss=$((miss1 - miss0))
+  took="$took; compiler cache: $hit of $((hit + miss)) compilations served"
 fi
 if [ $rc -eq 0 ]; then
-  printf '\033[1m[%s] done in %s\033[0m\n' "$pos" "$took"
+  printf '%s[%s] done in %s%s\n' "$bold" "$pos" "$took" "$plain"
 else
-  printf '\033[1m[%s] FAILED after %s (exit %d)\033[0m\n' "$pos" "$took" "$rc"
+  printf '%s[%s] FAILED after %s (exit %d)%s\n' "$bold" "$pos" "$took" "$rc" "$plain"
 fi
 exit $rc

@@ -10,5 +10,10 @@ target_link_options(eigenwork_web PRIVATE
   "-sEXPORTED_FUNCTIONS=_main,_ew_open_text,_ew_open_example,_ew_status"
   "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/assets@/assets")
+# The page's data file packs assets/ and the shell is copied after the link: relink when one of
+# them changes (and only then).
+file(GLOB_RECURSE EW_WEB_ASSETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/*)
+set_property(TARGET eigenwork_web PROPERTY LINK_DEPENDS ${EW_WEB_ASSETS}
+             ${CMAKE_CURRENT_SOURCE_DIR}/shell.html)
 add_custom_command(TARGET eigenwork_web POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/shell.html ${EW_WEB_OUT}/index.html)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -71,9 +72,18 @@ void CsdpSolver::DoSolve(const Problem&, const Vec&, const SolveOptions&, Result
 
 namespace {
 
+// One CSDP solve at a time in the process. CSDP 6.2 was written for one solve per process (its
+// iteration log goes to the process's stdout, which the silencer below redirects process-wide,
+// and its optional param.csdp is read from the working directory); two studies on two threads
+// (the workbench's job and a sweep's workers) would swap each other's stdout. The lock covers the
+// redirection and CSDP's calls from initsoln to free_prob; building the problem runs unlocked.
+std::mutex& CsdpMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 // easy_sdp prints its iteration log to stdout (print level comes from an optional param.csdp in
-// the working directory). Redirecting standard output is process-wide: do not solve with CSDP
-// from two threads at once while not verbose.
+// the working directory). Redirecting standard output is process-wide: callers hold CsdpMutex().
 #ifndef __EMSCRIPTEN__
 class StdoutSilencer {
  public:
@@ -302,18 +312,22 @@ void CsdpSolver::DoSolve(const Problem& problem, const Vec& x0, const SolveOptio
   int code;
   detail::CsdpMonitor monitor{&problem, &gate, 0, {}};
   {
-    StdoutSilencer quiet(!options.verbose);
-    initsoln(total, k, C, a, constraints, &X, &y, &Z);  // easy_sdp starts from (X, y, Z)
-    detail::csdp_monitor = &monitor;
-    code = easy_sdp(total, k, C, a, constraints, problem.constant_cost(), &X, &y, &Z, &pobj, &dobj);
-    detail::csdp_monitor = nullptr;
+    std::lock_guard<std::mutex> one_solve_at_a_time(CsdpMutex());
+    {
+      StdoutSilencer quiet(!options.verbose);
+      initsoln(total, k, C, a, constraints, &X, &y, &Z);  // easy_sdp starts from (X, y, Z)
+      detail::csdp_monitor = &monitor;
+      code = easy_sdp(total, k, C, a, constraints, problem.constant_cost(), &X, &y, &Z, &pobj,
+                      &dobj);
+      detail::csdp_monitor = nullptr;
+    }
+    result.x = Eigen::Map<const Vec>(y + 1, k);
+    free_prob(total, k, C, a, constraints, X, y, Z);
   }
   result.iterations = monitor.iterations;
-  result.x = Eigen::Map<const Vec>(y + 1, k);
   result.function_evaluations = 0;
   result.backend_code = code;
   result.backend_message = CsdpCodeName(code);
-  free_prob(total, k, C, a, constraints, X, y, Z);
 
   if (!monitor.error.empty()) {
     result.status = SolveStatus::kSolverError;

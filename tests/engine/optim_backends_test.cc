@@ -2,8 +2,12 @@
 // support must say why.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
+#include <thread>
+#include <vector>
 
 #include "optim/csdp_solver.h"
 #include "optim/ipopt_solver.h"
@@ -96,6 +100,35 @@ TEST(LyapunovLmi, CsdpReturnsTheLyapunovSolution) {
   // The closed form itself: P solves the Lyapunov equation.
   const Mat P = fixtures::LyapunovSolution(A);
   EXPECT_LT((A.transpose() * P + P * A + Mat::Identity(3, 3)).norm(), 1e-12);
+}
+
+// Two threads solving LMIs at once (a study's job and a sweep's worker): each solve returns its
+// own optimum, and the process's stdout, which CSDP's quiet mode redirects while it runs, is the
+// same file afterwards (unguarded, one thread's saved descriptor can be the other's /dev/null).
+TEST(Csdp, TwoThreadsSolveAtOnce) {
+  CsdpSolver csdp;
+  ASSERT_TRUE(csdp.available());
+  struct stat before {};
+  ASSERT_EQ(fstat(1, &before), 0);
+  const fixtures::Reference ref = fixtures::LyapunovLmi();
+  constexpr int kThreads = 2, kSolvesEach = 4;
+  std::vector<double> cost(kThreads * kSolvesEach, -1.0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      for (int s = 0; s < kSolvesEach; ++s) {
+        const Result r = csdp.Solve(ref.problem, ref.x0);
+        cost[t * kSolvesEach + s] = r.ok() ? r.cost : -1.0;
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (size_t i = 0; i < cost.size(); ++i)
+    EXPECT_NEAR(cost[i], ref.f_star, 1e-6 * ref.f_star) << "solve " << i;
+  struct stat after {};
+  ASSERT_EQ(fstat(1, &after), 0);
+  EXPECT_EQ(after.st_dev, before.st_dev);
+  EXPECT_EQ(after.st_ino, before.st_ino) << "stdout is not the file it was before the solves";
 }
 
 TEST(LyapunovLmi, NlpBackendsExplainThatTheyTakeNoLmi) {
