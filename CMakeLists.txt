@@ -65,6 +65,15 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+# The engine's archive is linked whole (engine/CMakeLists.txt says why). CMake knows the
+# WHOLE_ARCHIVE feature for GNU ld and lld on Linux, not for Emscripten's wasm-ld, which takes the
+# same flags. Set here so that every directory's link sees it.
+if(EIGENWORK_WASM AND NOT CMAKE_CXX_LINK_LIBRARY_USING_WHOLE_ARCHIVE_SUPPORTED)
+  set(CMAKE_CXX_LINK_LIBRARY_USING_WHOLE_ARCHIVE
+      "LINKER:--whole-archive" "<LINK_ITEM>" "LINKER:--no-whole-archive")
+  set(CMAKE_CXX_LINK_LIBRARY_USING_WHOLE_ARCHIVE_SUPPORTED TRUE)
+endif()
+
 
 add_subdirectory(engine)
 if(EIGENWORK_BUILD_UI)

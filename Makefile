@@ -23,14 +23,14 @@ CMAKE_COMMON := -G Ninja -DCMAKE_BUILD_TYPE=Release -DEIGENWORK_CACHE=$(EW_CACHE
 STEP := bash scripts/step.sh
 # How long each step takes on this 2-core machine, cold (empty caches) / warm (a fresh clone after
 # another one was built); measured, README "Set up and run".
-T_DEPS_WEB := TBD
-T_DEPS := TBD
-T_CONFIGURE := TBD
-T_NATIVE := TBD
-T_WASM_DEPS := TBD
-T_WASM := TBD
-T_WEB_APP := TBD
-T_TESTS := TBD
+T_DEPS_WEB := 30 s with nothing installed, seconds otherwise
+T_DEPS := 70 s with nothing installed, seconds otherwise
+T_CONFIGURE := a few seconds
+T_NATIVE := 11 min cold, 30 s warm
+T_WASM_DEPS := 2.5 min cold, 0 s once built
+T_WASM := 6 min cold, 4 min warm (links are not cached)
+T_WEB_APP := 5.5 min cold, 1.3 min warm
+T_TESTS := 6.5 min
 
 .PHONY: all deps deps-web build native web web-app test test-native test-wasm test-e2e run desktop \
         validate bench clean

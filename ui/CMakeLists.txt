@@ -1,11 +1,17 @@
 # The ImGui application (one UI for all three runners) and the plot layer.
 set(EW_IMGUI_BACKENDS ${IMGUI_SRC}/backends)
 
-add_library(ew_ui STATIC app.cc cso_panel.cc cso_view.cc figure_view.cc mode_shape_view.cc structure_editor.cc plot/plot.cc platform_common.cc
+# Views of study types live in views/, one file each, and register themselves
+# (views/study_view.h): the folder is globbed and the archive linked whole, as the engine's.
+file(GLOB EW_UI_VIEWS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cc)
+add_library(ew_ui_lib STATIC app.cc figure_view.cc mode_shape_view.cc structure_editor.cc plot/plot.cc
+            platform_common.cc ${EW_UI_VIEWS}
             $<IF:$<BOOL:${EIGENWORK_WASM}>,platform_web.cc,platform_native.cc>)
-target_include_directories(ew_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(ew_ui SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(ew_ui PUBLIC ew_engine ew_imgui)
+target_include_directories(ew_ui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ew_ui_lib SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(ew_ui_lib PUBLIC ew_engine ew_imgui)
+add_library(ew_ui INTERFACE)
+target_link_libraries(ew_ui INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ew_ui_lib>")
 
 if(EIGENWORK_WASM)
   # Browser: GLFW (emscripten's) + WebGL2 through the OpenGL3 backend in GLES3 mode.

@@ -6,10 +6,10 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <type_traits>
 
 #include "core/input_error.h"
 #include "core/versions.h"
-#include "cso_view.h"
 #include "platform.h"
 
 namespace ew::ui {
@@ -74,6 +74,7 @@ StudyResult StudyJob::TakeResult() {
 App::App(Options options) : options_(std::move(options)) {
   std::error_code ec;
   dialog_dir_ = fs::current_path(ec).string();
+  for (auto& view : MakeStudyViews()) views_.push_back({std::move(view), false});
 }
 
 App::~App() = default;
@@ -156,9 +157,7 @@ bool App::OpenProjectText(const std::string& text, const std::string& name, cons
     figure_states_.clear();
     AbandonJobs();
     selected_study_ = project_->studies.empty() ? "" : project_->studies.front().name;
-    bode_input_ = bode_output_ = 0;
-    bode_dirty_ = true;
-    bode_requested_ = false;
+    bode_.Reset();
     Log(LogLevel::kInfo, "opened " + name + " (" + project_->name + ")");
     ProjectChanged();
     return true;
@@ -188,7 +187,7 @@ std::string App::ApplyProjectText(const std::string& text) {
     editor_error_.clear();
     results_.clear();
     figure_states_.clear();
-    bode_dirty_ = true;
+    bode_.Invalidate();
     Log(LogLevel::kInfo, "applied edits to " + project_name_);
     ProjectChanged();
     return "";
@@ -223,21 +222,23 @@ std::string App::ApplyStudySettings(const std::string& name, const io::Json& set
   }
 }
 
-void App::CsoPanelWindow() {
-  if (!ImGui::Begin("CSO panel", &show_cso_)) {
+// The panel window of a study view for the selected study (while it is of a type the view
+// serves; otherwise a note).
+void App::StudyPanelWindow(ViewSlot& slot) {
+  if (!ImGui::Begin(slot.view->panel_title(), &slot.open)) {
     ImGui::End();
     return;
   }
   const StudySpec* spec = project_ ? project_->FindStudy(selected_study_) : nullptr;
-  if (!spec) {
-    ImGui::TextDisabled("Select a cso or pareto study in the Project panel.");
+  if (!spec || !slot.view->Serves(spec->type)) {
+    ImGui::TextDisabled("Select a study that this panel shows in the Project panel.");
     ImGui::End();
     return;
   }
   bool running = false;
   for (const auto& j : jobs_) running |= j->study_name() == spec->name;
   const std::string name = spec->name;
-  CsoPanel::Hooks hooks;
+  StudyViewHooks hooks;
   hooks.apply = [this, name](const io::Json& s) { return ApplyStudySettings(name, s); };
   hooks.run = [this, name] {
     StartStudy(name);
@@ -247,7 +248,7 @@ void App::CsoPanelWindow() {
     select_figure_ = figure;
     show_results_ = true;
   };
-  cso_panel_.Draw(*spec, running ? nullptr : ResultOf(name), running, hooks);
+  slot.view->DrawPanel(*spec, running ? nullptr : ResultOf(name), running, hooks);
   ImGui::End();
 }
 
@@ -449,7 +450,8 @@ void App::Frame() {
                          options_.ui_scale});
   }
   if (show_solver_ && !fixed_layout_) SolverPanel();
-  if (show_cso_) CsoPanelWindow();
+  for (auto& slot : views_)
+    if (slot.open && slot.view->panel_title()) StudyPanelWindow(slot);
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
   FileDialog();
@@ -457,29 +459,41 @@ void App::Frame() {
 
 void App::Mark(const std::string& name) { automation_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
 
-std::vector<std::string> App::OpenWindows() const {
-  std::vector<std::string> w;
-  if (show_project_) w.push_back("Project");
-  if (show_log_) w.push_back("Log");
-  if (show_bode_) w.push_back("Bode plot");
-  if (show_results_) w.push_back("Study results");
-  if (show_mode_shapes_) w.push_back("Mode shapes");
-  if (show_structure_) w.push_back("Structure editor");
-  if (show_cso_) w.push_back("CSO panel");
-  if (show_about_) w.push_back("About eigenwork");
-  if (show_solver_ && !(jobs_.empty() && last_solve_.it.empty())) w.push_back("Solver progress");
+// The one list of the workbench's windows (the View menu's order); `Self` is App or const App.
+template <class Self>
+auto App::WindowsOf(Self& app) {
+  using Flag = std::conditional_t<std::is_const_v<Self>, const bool*, bool*>;
+  std::vector<std::pair<std::string, Flag>> w = {
+      {"Project", &app.show_project_},         {"Bode plot", &app.show_bode_},
+      {"Study results", &app.show_results_},   {"Mode shapes", &app.show_mode_shapes_},
+      {"Structure editor", &app.show_structure_}, {"Log", &app.show_log_},
+      {"Solver progress", &app.show_solver_}};
+  for (auto& slot : app.views_)
+    if (slot.view->panel_title()) w.emplace_back(slot.view->panel_title(), &slot.open);
+  w.emplace_back("About eigenwork", &app.show_about_);
   return w;
 }
 
+std::vector<std::pair<std::string, bool*>> App::Windows() { return WindowsOf(*this); }
+
+std::vector<std::string> App::OpenWindows() const {
+  std::vector<std::string> open;
+  for (const auto& [title, shown] : WindowsOf(*this)) {
+    if (!*shown) continue;
+    // The solver panel shows only while something runs or a solver history exists.
+    if (shown == &show_solver_ && jobs_.empty() && last_solve_.it.empty()) continue;
+    open.push_back(title);
+  }
+  return open;
+}
+
 bool App::ShowWindow(const std::string& title, bool show) {
-  const std::map<std::string, bool*> windows = {
-      {"Project", &show_project_}, {"Log", &show_log_}, {"Bode plot", &show_bode_},
-      {"Study results", &show_results_}, {"About eigenwork", &show_about_}, {"Mode shapes", &show_mode_shapes_},
-      {"Structure editor", &show_structure_}, {"CSO panel", &show_cso_}};
-  auto it = windows.find(title);
-  if (it == windows.end()) return false;
-  *it->second = show;
-  return true;
+  for (auto& [t, shown] : Windows()) {
+    if (t != title || shown == &show_solver_) continue;
+    *shown = show;
+    return true;
+  }
+  return false;
 }
 
 void App::MenuBar() {
@@ -512,16 +526,11 @@ void App::MenuBar() {
     ImGui::EndMenu();
   }
   if (menu("View", "View")) {
-    ImGui::MenuItem("Project", nullptr, &show_project_);
-    ImGui::MenuItem("Bode plot", nullptr, &show_bode_);
-    ImGui::MenuItem("Study results", nullptr, &show_results_);
-    ImGui::MenuItem("Mode shapes", nullptr, &show_mode_shapes_);
-    Mark("View>Mode shapes");
-    ImGui::MenuItem("Structure editor", nullptr, &show_structure_);
-    Mark("View>Structure editor");
-    ImGui::MenuItem("Log", nullptr, &show_log_);
-    ImGui::MenuItem("Solver progress", nullptr, &show_solver_);
-    ImGui::MenuItem("CSO panel", nullptr, &show_cso_);
+    for (auto& [title, shown] : Windows()) {
+      if (shown == &show_about_) continue;  // in the Help menu
+      ImGui::MenuItem(title.c_str(), nullptr, shown);
+      Mark("View>" + title);
+    }
     ImGui::Separator();
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
     ImGui::EndMenu();
@@ -569,7 +578,8 @@ void App::ProjectPanel() {
       ImGui::TableNextColumn();
       if (ImGui::Selectable(s.name.c_str(), selected_study_ == s.name)) {
         selected_study_ = s.name;
-        if (s.type == "cso" || s.type == "pareto") show_cso_ = true;
+        for (auto& slot : views_)
+          if (slot.view->panel_title() && slot.view->Serves(s.type)) slot.open = true;
       }
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(s.type.c_str());
@@ -633,91 +643,29 @@ void App::LogPanel() {
   ImGui::End();
 }
 
-// The Bode view always shows the model's frequency response: it runs the project's first "bode"
-// study with the channel chosen here (or default settings when the project has none).
 void App::BodeView() {
-  if (!ImGui::Begin("Bode plot", &show_bode_)) { ImGui::End(); return; }
-  if (!project_) { ImGui::TextDisabled("No project open."); ImGui::End(); return; }
-  const auto& model = project_->model;
-  auto channel_combo = [](const char* label, int* index, long count, const std::vector<std::string>& names,
-                          const char* prefix) {
-    bool changed = false;
-    std::string current = *index < (long)names.size() ? names[*index] : prefix + std::to_string(*index + 1);
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::BeginCombo(label, current.c_str())) {
-      for (int i = 0; i < count; ++i) {
-        std::string n = i < (long)names.size() ? names[i] : prefix + std::to_string(i + 1);
-        if (ImGui::Selectable(n.c_str(), i == *index)) { *index = i; changed = true; }
-      }
-      ImGui::EndCombo();
-    }
-    return changed;
-  };
-  bode_dirty_ |= channel_combo("input", &bode_input_, model.inputs(), model.input_names, "u");
-  ImGui::SameLine();
-  bode_dirty_ |= channel_combo("output", &bode_output_, model.outputs(), model.output_names, "y");
-  // A bode study with an "overlay" (several parameter values, thesis A figure 2-5) is drawn as
-  // such while the checkbox is on; off, the view shows the model's single response.
-  const StudySpec* overlay_study = nullptr;
-  for (const auto& s : project_->studies)
-    if (s.type == "bode" && s.settings.contains("overlay")) { overlay_study = &s; break; }
-  if (overlay_study) {
-    ImGui::SameLine();
-    bode_dirty_ |= ImGui::Checkbox("overlay", &bode_overlay_);
-    Mark("Bode plot>overlay");
-  }
-  const std::string key = "__bode_view";
-  // Large finite-element models take seconds to reduce: computed on request, off the UI thread.
-  const bool large = model.type == "block_with_hole";
-  bool running = false;
-  for (const auto& j : jobs_) running = running || j->study_name() == key;
-  if (large && !ResultOf(key) && !running) {
-    ImGui::SameLine();
-    if (ImGui::Button("Compute")) bode_dirty_ = true, bode_requested_ = true;
-    if (!bode_requested_) {
-      ImGui::TextDisabled("Large finite-element model: press Compute (the modal reduction takes a few seconds).");
-      ImGui::End();
-      return;
-    }
-  }
-  if (bode_dirty_ && !running) {
-    StudySpec spec;
-    spec.name = key;
-    spec.type = "bode";
-    spec.path = "bode view";
-    spec.settings = io::Json::object();
-    for (const auto& s : project_->studies)
-      if (s.type == "bode") { spec.settings = s.settings; break; }
-    if (overlay_study && bode_overlay_) spec.settings = overlay_study->settings;
-    else spec.settings.erase("overlay");
-    spec.settings["input"] = bode_input_;
-    spec.settings["output"] = bode_output_;
-    StartSpec(spec);
-    figure_states_[key].fit = true;
-    bode_dirty_ = false;
-    PollJobs();  // picks up a job that already finished (a single-threaded build runs it inline)
-  }
-  if (running || !ResultOf(key)) {
-    ImGui::TextDisabled("computing...");
+  if (!ImGui::Begin("Bode plot", &show_bode_)) {
     ImGui::End();
     return;
   }
-  const StudyResult& r = results_[key];
-  const double* peak = r.Find("peak_gain_db");
-  const double* wp = r.Find("peak_frequency_rad_s");
-  ImGui::SameLine();
-  if (peak && wp) ImGui::Text("   peak %.2f dB at %.4g rad/s", *peak, *wp);
-  if (const Figure* f = r.FindFigure("bode")) {
-    ImGui::SameLine(ImGui::GetWindowWidth() - 110 * options_.ui_scale);
-    bool do_export = ImGui::SmallButton("Export PNG");
-    Mark("Bode plot>Export PNG");
-    ImVec2 a = ImGui::GetCursorScreenPos();
-    ImVec2 avail = ImGui::GetContentRegionAvail();
-    DrawFigure(*f, avail, !fixed_layout_, &figure_states_[key]);
-    if (do_export) ExportFigure("bode_view", "bode", a, ImVec2(a.x + avail.x, a.y + avail.y));
-  } else if (r.status != StudyStatus::kOk) {
-    ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r.message.c_str());
-  }
+  BodeWindow::Host host;
+  host.running = [this](const std::string& job) {
+    for (const auto& j : jobs_)
+      if (j->study_name() == job) return true;
+    return false;
+  };
+  host.result = [this](const std::string& job) { return ResultOf(job); };
+  host.start = [this](const StudySpec& spec) {
+    StartSpec(spec);
+    PollJobs();  // picks up a job that already finished (a single-threaded build runs it inline)
+  };
+  host.figure_state = [this](const std::string& key) { return &figure_states_[key]; };
+  host.export_figure = [this](const std::string& study, const std::string& figure, ImVec2 a,
+                              ImVec2 b) { ExportFigure(study, figure, a, b); };
+  host.mark = [this](const std::string& name) { Mark(name); };
+  host.ui_scale = options_.ui_scale;
+  host.interactive = !fixed_layout_;
+  bode_.Draw(project(), host);
   ImGui::End();
 }
 
@@ -732,9 +680,12 @@ void App::ResultsView() {
   ImGui::Text("%s (%s): %s", r->study_name.c_str(), r->study_type.c_str(), ToString(r->status));
   if (!r->message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r->message.c_str());
   if (ImGui::BeginTabBar("##result_tabs")) {
-    if (r->study_type == "cso" && ImGui::BeginTabItem("CSO summary")) {
-      DrawCsoSummary(*r);
-      ImGui::EndTabItem();
+    for (auto& slot : views_) {
+      if (!slot.view->result_tab() || !slot.view->Serves(r->study_type)) continue;
+      if (ImGui::BeginTabItem(slot.view->result_tab())) {
+        slot.view->DrawResultTab(*r);
+        ImGui::EndTabItem();
+      }
     }
     if (ImGui::BeginTabItem("Quantities")) {
       if (ImGui::BeginTable("q", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {

@@ -17,11 +17,12 @@
 #include <vector>
 
 #include "figure_view.h"
-#include "cso_panel.h"
 #include "mode_shape_view.h"
 #include "structure_editor.h"
 #include "io/project.h"
 #include "study/study.h"
+#include "views/bode_window.h"
+#include "views/study_view.h"
 
 namespace ew::ui {
 
@@ -126,6 +127,8 @@ class App {
   void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
   /// Which window the headless screenshot shows as the main view.
   void ShowBode(bool show) { show_bode_ = show; }
+  /// Every window of the workbench by title, with its open flag (the View menu's order).
+  std::vector<std::pair<std::string, bool*>> Windows();
   /// Opens or closes a window by its title (OpenWindows() lists the open ones); false if unknown.
   bool ShowWindow(const std::string& title, bool show);
   const StructureEditor& structure_editor() const { return structure_editor_; }
@@ -139,7 +142,10 @@ class App {
   void ResultsView();
   void AboutWindow();
   void SolverPanel();
-  void CsoPanelWindow();
+  struct ViewSlot;
+  void StudyPanelWindow(ViewSlot& slot);
+  template <class Self>
+  static auto WindowsOf(Self& app);
   /// Replaces the settings of study `name` (validated with the whole project); drops that study's
   /// result only. "" when applied, else the reason (the open project is kept).
   std::string ApplyStudySettings(const std::string& name, const io::Json& settings);
@@ -181,8 +187,13 @@ class App {
   bool fixed_layout_ = false;
   ModeShapeView mode_shapes_;  // ui/mode_shape_view.h
   bool show_mode_shapes_ = false;
-  CsoPanel cso_panel_;  // ui/cso_panel.h
-  bool show_cso_ = false;
+  // The registered study views (ui/views/study_view.h), each with its panel window's flag.
+  struct ViewSlot {
+    std::unique_ptr<StudyView> view;
+    bool open = false;
+  };
+  std::vector<ViewSlot> views_;
+  BodeWindow bode_;  // ui/views/bode_window.h
   std::string select_figure_;  // a figure tab the Study results window selects once
   StructureEditor structure_editor_;  // ui/structure_editor.h
   bool show_structure_ = false;
@@ -191,10 +202,6 @@ class App {
   std::string dialog_dir_, dialog_file_;
   std::string export_study_, export_figure_;
   ImVec2 export_min_, export_max_;
-  int bode_input_ = 0, bode_output_ = 0;
-  bool bode_dirty_ = true;
-  bool bode_requested_ = false;  // large models: the user pressed Compute
-  bool bode_overlay_ = true;     // draw the project's bode overlay (if it has one)
 };
 
 }  // namespace ew::ui

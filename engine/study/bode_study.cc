@@ -282,5 +282,6 @@ StudyType BodeStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(BodeStudyType);
 
 }  // namespace ew

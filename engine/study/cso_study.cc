@@ -477,5 +477,6 @@ StudyType CsoStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(CsoStudyType);
 
 }  // namespace ew

@@ -294,5 +294,6 @@ StudyType LoopAnalysisStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(LoopAnalysisStudyType);
 
 }  // namespace ew

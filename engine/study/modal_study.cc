@@ -79,5 +79,6 @@ StudyType ModalStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(ModalStudyType);
 
 }  // namespace ew

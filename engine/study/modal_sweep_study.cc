@@ -146,5 +146,6 @@ StudyType ModalSweepStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(ModalSweepStudyType);
 
 }  // namespace ew

@@ -144,5 +144,6 @@ StudyType OptimizationStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(OptimizationStudyType);
 
 }  // namespace ew

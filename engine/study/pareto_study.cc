@@ -767,5 +767,6 @@ StudyType ParetoStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(ParetoStudyType);
 
 }  // namespace ew

@@ -693,5 +693,6 @@ StudyType PdssStudyType() {
   t.run = Run;
   return t;
 }
+EW_REGISTER_STUDY_TYPE(PdssStudyType);
 
 }  // namespace ew

@@ -1,18 +1,22 @@
-// The study types compiled into the engine. Each lives in its own file next to its domain.
+// What a study file needs to add a study type to the engine. Each type lives in its own file and
+// registers itself there (no list of types anywhere else):
+//
+//   StudyType StaticGainStudyType() { StudyType t; t.type = "static_gain"; ...; return t; }
+//   EW_REGISTER_STUDY_TYPE(StaticGainStudyType);
+//
+// The engine's library is linked whole (engine/CMakeLists.txt), so a registering file is never
+// dropped by the linker for having no other referenced symbol.
 #pragma once
 
 #include "study/study.h"
 
-namespace ew {
+/// Registers the StudyType returned by `factory` (a function in namespace ew or at global scope)
+/// during static initialization; place it after the factory, at namespace scope.
+#define EW_REGISTER_STUDY_TYPE(factory)                      \
+  [[maybe_unused]] static const bool ew_registered_##factory = \
+      ::ew::RegisterStudyType(&factory, __FILE__)
 
-StudyType BodeStudyType();   // study/bode_study.cc
-StudyType ModalStudyType();  // study/modal_study.cc
-StudyType ModalSweepStudyType();  // study/modal_sweep_study.cc
-StudyType OptimizationStudyType();  // study/optimization_study.cc
-StudyType LoopAnalysisStudyType();  // study/loop_study.cc
-StudyType PdssStudyType();  // study/pdss_study.cc
-StudyType CsoStudyType();  // study/cso_study.cc
-StudyType ParetoStudyType();  // study/pareto_study.cc
+namespace ew {
 
 /// Settings helper shared by the study types: a channel given as an index from 0 or as one of
 /// the model's input/output `names`; `what` is "inputs" or "outputs" for the message.

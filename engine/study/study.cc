@@ -1,7 +1,10 @@
 #include "study/study.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 
@@ -97,21 +100,34 @@ long ChannelIndex(const io::JsonReader& r, long count, const std::vector<std::st
   return (long)r.IntegerInRange(0, count - 1);
 }
 
-const std::vector<StudyType>& StudyTypes() {
-  static const std::vector<StudyType> types = [] {
-    std::vector<StudyType> t;
-    t.push_back(BodeStudyType());
-    t.push_back(ModalStudyType());
-    t.push_back(ModalSweepStudyType());
-    t.push_back(OptimizationStudyType());
-    t.push_back(LoopAnalysisStudyType());
-    t.push_back(PdssStudyType());
-    t.push_back(CsoStudyType());
-    t.push_back(ParetoStudyType());
-    return t;
-  }();
-  return types;
+namespace {
+struct Registered {
+  std::vector<StudyType> types;  // sorted by type
+  std::vector<std::string> files;
+};
+Registered& Registry() {
+  static Registered r;  // function-local: safe to reach from other files' static initializers
+  return r;
 }
+}  // namespace
+
+bool RegisterStudyType(StudyType (*factory)(), const char* where) {
+  Registered& r = Registry();
+  StudyType t = factory();
+  auto pos = std::lower_bound(r.types.begin(), r.types.end(), t.type,
+                              [](const StudyType& a, const std::string& b) { return a.type < b; });
+  const size_t at = static_cast<size_t>(pos - r.types.begin());
+  if (pos != r.types.end() && pos->type == t.type) {
+    std::fprintf(stderr, "eigenwork: study type \"%s\" is registered twice (%s and %s)\n",
+                 t.type.c_str(), r.files[at].c_str(), where);
+    std::abort();
+  }
+  r.types.insert(pos, std::move(t));
+  r.files.insert(r.files.begin() + static_cast<long>(at), where);
+  return true;
+}
+
+const std::vector<StudyType>& StudyTypes() { return Registry().types; }
 
 std::optional<StudyResult> StudyResultMemo::Find(const std::string& key) {
   std::lock_guard<std::mutex> lock(mu_);

@@ -92,8 +92,15 @@ struct StudyType {
   std::function<StudyResult(const io::Project&, const StudySpec&, const RunControl&)> run;
 };
 
+/// Every registered study type, sorted by type name.
 const std::vector<StudyType>& StudyTypes();
 const StudyType* FindStudyType(const std::string& type);
+
+/// Adds the study type made by `factory` (study/registry.h's EW_REGISTER_STUDY_TYPE calls it at
+/// static initialization; `where` is the registering file). A type name registered twice is a
+/// programming error: it aborts with both files named. Registration ends when main starts;
+/// pointers from FindStudyType stay valid from then on.
+bool RegisterStudyType(StudyType (*factory)(), const char* where);
 
 /// Runs one study. Never throws: input problems and failures come back as status kError with the
 /// message; a cancel request as kCancelled.

@@ -104,12 +104,15 @@ TEST(LyapunovLmi, CsdpReturnsTheLyapunovSolution) {
 
 // Two threads solving LMIs at once (a study's job and a sweep's worker): each solve returns its
 // own optimum, and the process's stdout, which CSDP's quiet mode redirects while it runs, is the
-// same file afterwards (unguarded, one thread's saved descriptor can be the other's /dev/null).
+// same file afterwards (unguarded, one thread's saved descriptor can be the other's /dev/null;
+// natively only). In WASM the solves' stdout swaps run on the main thread while it waits in join.
 TEST(Csdp, TwoThreadsSolveAtOnce) {
   CsdpSolver csdp;
   ASSERT_TRUE(csdp.available());
+#ifndef __EMSCRIPTEN__  // node's raw file system gives the standard streams no file to stat
   struct stat before {};
   ASSERT_EQ(fstat(1, &before), 0);
+#endif
   const fixtures::Reference ref = fixtures::LyapunovLmi();
   constexpr int kThreads = 2, kSolvesEach = 4;
   std::vector<double> cost(kThreads * kSolvesEach, -1.0);
@@ -125,10 +128,12 @@ TEST(Csdp, TwoThreadsSolveAtOnce) {
   for (auto& th : threads) th.join();
   for (size_t i = 0; i < cost.size(); ++i)
     EXPECT_NEAR(cost[i], ref.f_star, 1e-6 * ref.f_star) << "solve " << i;
+#ifndef __EMSCRIPTEN__
   struct stat after {};
   ASSERT_EQ(fstat(1, &after), 0);
   EXPECT_EQ(after.st_dev, before.st_dev);
   EXPECT_EQ(after.st_ino, before.st_ino) << "stdout is not the file it was before the solves";
+#endif
 }
 
 TEST(LyapunovLmi, NlpBackendsExplainThatTheyTakeNoLmi) {

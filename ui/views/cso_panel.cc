@@ -1,4 +1,4 @@
-#include "cso_panel.h"
+#include "views/cso_panel.h"
 
 #include <imgui.h>
 
@@ -177,5 +177,24 @@ void CsoPanel::Draw(const StudySpec& spec, const StudyResult* r, bool running, c
   }
   if (first) ImGui::TextDisabled("no figures in this result");
 }
+
+namespace {
+
+// The panel as the workbench's view of cso and pareto studies.
+class CsoPanelView final : public StudyView {
+ public:
+  bool Serves(const std::string& type) const override { return type == "cso" || type == "pareto"; }
+  const char* panel_title() const override { return "CSO panel"; }
+  void DrawPanel(const StudySpec& spec, const StudyResult* last, bool running,
+                 const StudyViewHooks& hooks) override {
+    panel_.Draw(spec, last, running, hooks);
+  }
+
+ private:
+  CsoPanel panel_;
+};
+EW_REGISTER_STUDY_VIEW(CsoPanelView);
+
+}  // namespace
 
 }  // namespace ew::ui

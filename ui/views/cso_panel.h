@@ -2,27 +2,21 @@
 // α, bounds, random starts, orderings) edited as fields and applied to the study, the results
 // against the thesis's tables (the study's validation references), and buttons that open the
 // optimum's inspection figures (Bode of L, sensitivity with the bound, step responses) in the
-// Study results window. Live progress and Cancel are the solver panel's.
+// Study results window. Live progress and Cancel are the solver panel's. Registered as the
+// "CSO panel" view of both study types (cso_panel.cc).
 #pragma once
 
-#include <functional>
 #include <string>
 
 #include "io/json_reader.h"
 #include "study/study.h"
+#include "views/study_view.h"
 
 namespace ew::ui {
 
 class CsoPanel {
  public:
-  struct Hooks {
-    /// Replaces the study's settings: "" when applied, else the reason (the panel keeps the
-    /// edited fields and shows it).
-    std::function<std::string(const io::Json& settings)> apply;
-    std::function<void()> run;
-    /// Shows figure `name` of the study's result.
-    std::function<void(const std::string& name)> inspect;
-  };
+  using Hooks = StudyViewHooks;
   /// Draws the panel for `spec` (a cso or pareto study; anything else: a note) with its last
   /// result `r` (may be null).
   void Draw(const StudySpec& spec, const StudyResult* r, bool running, const Hooks& hooks);

@@ -1,9 +1,13 @@
-#include "cso_view.h"
-
+// The CSO result view (study "cso", thesis A Table 5-1): one row per optimization method with its
+// optimum, the exact re-check (‖Wp S‖∞, margin left, closed-loop stability) and the margins of the
+// controller on the true structure, beside the published column where one exists. Registered as
+// the "CSO summary" tab of the Study results window for cso results.
 #include <imgui.h>
 
 #include <cmath>
 #include <string>
+
+#include "views/study_view.h"
 
 namespace ew::ui {
 
@@ -34,8 +38,8 @@ void Cell(const StudyResult& r, const std::string& key, const char* fmt) {
   else ImGui::TextDisabled("-");
 }
 
-}  // namespace
-
+/// Draws the summary of a `cso` study result into the current window (a table). Returns false
+/// when `r` is not a cso result.
 bool DrawCsoSummary(const StudyResult& r) {
   if (r.study_type != "cso") return false;
   ImGui::TextWrapped("max omega_b s.t. ||Wp S||inf <= 1 (thesis A eq. (2-4)-(2-8)); every optimum "
@@ -77,5 +81,15 @@ bool DrawCsoSummary(const StudyResult& r) {
   ImGui::EndTable();
   return true;
 }
+
+class CsoSummaryView final : public StudyView {
+ public:
+  bool Serves(const std::string& type) const override { return type == "cso"; }
+  const char* result_tab() const override { return "CSO summary"; }
+  void DrawResultTab(const StudyResult& r) override { DrawCsoSummary(r); }
+};
+EW_REGISTER_STUDY_VIEW(CsoSummaryView);
+
+}  // namespace
 
 }  // namespace ew::ui

@@ -1,0 +1,109 @@
+// The study-type registry: a new study type is one file. This test file is that file for a tiny
+// "static_gain" study (the DC gain G(0) = D − C A⁻¹ B of one channel of a state-space model): it
+// registers the type here, and nothing else in the tree names it, yet projects validate, run and
+// check it like any engine study.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+
+#include "study/registry.h"
+#include "support/paths.h"
+
+namespace ew {
+namespace {
+
+struct StaticGainSettings {
+  long input = 0, output = 0;
+};
+
+StaticGainSettings ReadStaticGainSettings(const io::Project& p, const io::JsonReader& s) {
+  if (p.model.IsStructural())
+    s.FailMessage("a state-space model for a static_gain study, got a structural model");
+  const lti::StateSpace& sys = p.model.System();
+  StaticGainSettings g;
+  if (auto in = s.Optional("input"))
+    g.input = ChannelIndex(*in, sys.B.cols(), p.model.input_names, "inputs");
+  if (auto out = s.Optional("output"))
+    g.output = ChannelIndex(*out, sys.C.rows(), p.model.output_names, "outputs");
+  return g;
+}
+
+StudyResult RunStaticGain(const io::Project& p, const StudySpec& spec, const RunControl&) {
+  const StaticGainSettings g =
+      ReadStaticGainSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
+  const lti::StateSpace& sys = p.model.System();
+  StudyResult r;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(sys.A);
+  if (!lu.isInvertible()) {
+    r.status = StudyStatus::kError;
+    r.message = "A is singular: the model has a pole at s = 0 and no static gain";
+    return r;
+  }
+  const Eigen::VectorXd x = lu.solve(sys.B.col(g.input));
+  r.Set("static_gain", sys.D(g.output, g.input) - sys.C.row(g.output).dot(x));
+  return r;
+}
+
+StudyType StaticGainStudyType() {
+  StudyType t;
+  t.type = "static_gain";
+  t.description = "Static (DC) gain D - C A^-1 B of one channel of a state-space model";
+  t.settings_keys = {"input", "output"};
+  t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadStaticGainSettings(p, s); };
+  t.run = RunStaticGain;
+  return t;
+}
+EW_REGISTER_STUDY_TYPE(StaticGainStudyType);
+
+// The two-mode example with a static_gain study in place of its studies: mode 1 contributes
+// 1823.29 / 1823.29 = 1, mode 2 −3240 / 32400 = −0.1, so G(0) = 0.9.
+io::Json TwoModeProjectWith(const io::Json& study) {
+  io::Json doc =
+      io::Json::parse(io::ReadTextFile(ew_test::SourcePath("/assets/examples/statespace_bode.json")));
+  doc["studies"] = io::Json::array({study});
+  return doc;
+}
+
+TEST(StudyRegistry, ATypeRegisteredInItsOwnFileRunsLikeTheEngineTypes) {
+  const StudyType* t = FindStudyType("static_gain");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->settings_keys, (std::vector<std::string>{"input", "output"}));
+  const io::Json study = {{"name", "dc"},
+                          {"type", "static_gain"},
+                          {"settings", {{"output", "displacement"}}},
+                          {"validation",
+                           {{"static_gain",
+                             {{"value", 0.9}, {"tolerance", 1e-12}, {"source", "closed form"}}}}}};
+  const io::Project p = io::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
+  const StudyResult r = RunStudy(p, *p.FindStudy("dc"), RunControl{});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
+  const double* gain = r.Find("static_gain");
+  ASSERT_NE(gain, nullptr);
+  EXPECT_NEAR(*gain, 0.9, 1e-12);
+  ASSERT_EQ(r.checks.size(), 1u);
+  EXPECT_TRUE(r.checks[0].pass);
+}
+
+TEST(StudyRegistry, ItsSettingsAreValidatedWhenTheProjectIsRead) {
+  const io::Json study = {{"name", "dc"}, {"type", "static_gain"}, {"settings", {{"input", 3}}}};
+  try {
+    io::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
+    FAIL() << "an input index out of range must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("studies[0].settings.input"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyRegistry, TypesAreListedOnceSortedByName) {
+  const auto& types = StudyTypes();
+  ASSERT_FALSE(types.empty());
+  for (size_t i = 1; i < types.size(); ++i) EXPECT_LT(types[i - 1].type, types[i].type);
+  for (const char* engine_type : {"bode", "cso", "loop_analysis", "modal", "modal_sweep",
+                                  "optimization", "pareto", "pdss"})
+    EXPECT_NE(FindStudyType(engine_type), nullptr) << engine_type;
+}
+
+}  // namespace
+}  // namespace ew
