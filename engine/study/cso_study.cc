@@ -211,36 +211,19 @@ Curves CurvesAt(const cso::PlantFamily& f, const cso::DesignPoint& d, const cso:
   return c;
 }
 
-// What identifies the result: the model's JSON without what the optimization does not depend on
-// (descriptions, channel names, the value of the design parameter, which is optimized or set by
-// the settings) and the settings as read.
-std::string MemoKey(const io::Project& p, const CsoSettings& w) {
+// What identifies the model for the result (RunStudy's cache adds the settings): the model's JSON
+// without what the optimization does not depend on (descriptions, channel names, the value of the
+// design parameter, which is optimized or set by the settings).
+std::string ModelKey(const io::Project& p, const StudySpec& spec) {
   if (!p.document.contains("model")) return {};
+  const CsoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   io::Json m = p.document["model"];
   for (const char* k : {"description", "input_names", "output_names"}) m.erase(k);
   if (m.contains("network") && m["network"].contains("parameters"))
     for (auto& q : m["network"]["parameters"])
       if (q.contains("name") && q["name"] == w.parameter) q.erase("value");
   if (m.contains("block")) m["block"].erase(w.parameter);
-  // The settings as read (defaults filled in), so that spelling out a default is the same key.
-  std::string k = m.dump() + "|mesh=" + std::to_string(w.nx) + "x" + std::to_string(w.ny) + "|" + w.parameter + "|" + std::to_string(w.input) + "," +
-                  std::to_string(w.output) + "|pdss:" + std::to_string(w.pdss.order) + "," + std::to_string(w.pdss.local.modes) + "," +
-                  std::to_string((int)w.pdss.local.order) + "," + std::to_string((int)w.pdss.local.scaling) +
-                  "," + std::to_string((int)w.pdss.fit.underdetermined);
-  for (double v : w.pdss.samples) k += "," + optim::FormatNumber(v);
-  for (const Method& x : w.methods) {
-    const cso::CsoOptions& o = x.options;
-    k += "|" + x.name + ":" + o.solver;
-    for (double v : {o.p.lower, o.p.upper, o.kp.lower, o.kp.upper, o.omega_c.lower, o.omega_c.upper,
-                     o.omega_b.lower, o.omega_b.upper, o.start.p, o.start.kp, o.start.omega_c,
-                     o.start.omega_b, o.alpha, o.A, o.M, o.w_min, o.w_max, o.hinf_tolerance,
-                     o.stability_margin, o.tolerance, o.lambda, o.step0, o.delta})
-      k += "," + optim::FormatNumber(v);
-    for (long v : {(long)o.optimize_p, (long)o.initial_frequencies, (long)o.max_exchange_rounds,
-                   (long)o.max_iterations, (long)o.starts, (long)o.seed, (long)o.max_line_iterations})
-      k += "," + std::to_string(v);
-  }
-  return k;
+  return m.dump();
 }
 
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
@@ -248,15 +231,7 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   const CsoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
-  static StudyResultMemo memo;
-  const std::string key = MemoKey(p, w);
-  if (auto hit = key.empty() ? std::nullopt : memo.Find(key)) {
-    hit->log.push_back("the same model and settings ran before in this session: stored result");
-    return std::move(*hit);
-  }
-  StudyResult r = Compute(p, spec, w, control);
-  if (r.status == StudyStatus::kOk && !control.Cancelled() && !key.empty()) memo.Insert(key, r);
-  return r;
+  return Compute(p, spec, w, control);
 }
 
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
@@ -475,6 +450,7 @@ StudyType CsoStudyType() {
                      "seed", "methods", "mesh"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
+  t.cache_model_key = ModelKey;
   return t;
 }
 EW_REGISTER_STUDY_TYPE(CsoStudyType);

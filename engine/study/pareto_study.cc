@@ -264,15 +264,18 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   return w;
 }
 
-std::string MemoKey(const io::Project& p, const StudySpec& spec, const ParetoSettings& w) {
+// What identifies the model for the result (RunStudy's cache adds the settings): the model's JSON
+// without descriptions, channel names and the value of the swept parameter.
+std::string ModelKey(const io::Project& p, const StudySpec& spec) {
   if (!p.document.contains("model")) return {};
+  const ParetoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   io::Json m = p.document["model"];
   for (const char* k : {"description", "input_names", "output_names"}) m.erase(k);
   if (m.contains("block")) m["block"].erase(w.parameter);
   if (m.contains("network") && m["network"].contains("parameters"))
     for (auto& q : m["network"]["parameters"])
       if (q.contains("name") && q["name"] == w.parameter) q.erase("value");
-  return m.dump() + "|" + spec.settings.dump();
+  return m.dump();
 }
 
 // |S| and 1/|Wp| of one loop on an adaptive grid (figure 6-15).
@@ -739,15 +742,7 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   const ParetoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
-  static StudyResultMemo memo;
-  const std::string key = MemoKey(p, spec, w);
-  if (auto hit = key.empty() ? std::nullopt : memo.Find(key)) {
-    hit->log.push_back("the same model and settings ran before in this session: stored result");
-    return std::move(*hit);
-  }
-  StudyResult r = Compute(p, w, control);
-  if (r.status == StudyStatus::kOk && !control.Cancelled() && !key.empty()) memo.Insert(key, r);
-  return r;
+  return Compute(p, w, control);
 }
 
 }  // namespace
@@ -765,6 +760,7 @@ StudyType ParetoStudyType() {
                      "fixed_controller", "exchange", "solver", "seed", "threads", "mesh"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
+  t.cache_model_key = ModelKey;
   return t;
 }
 EW_REGISTER_STUDY_TYPE(ParetoStudyType);

@@ -653,25 +653,19 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const PdssSetti
 
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   const PdssSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
-  const std::string model_key = ModelKey(p, w);
-  static StudyResultMemo memo;
-  const std::string key =
-      model_key.empty() ? std::string() : model_key + "|settings=" + spec.settings.dump();
-  StudyResult r;
-  if (auto hit = key.empty() ? std::nullopt : memo.Find(key)) {
-    r = std::move(*hit);
-    r.log.push_back("the same model and settings ran before in this session: stored result");
-  } else {
-    r = Compute(p, spec, w, model_key, control);
-    if (r.status != StudyStatus::kOk || control.Cancelled()) return r;
-    if (!key.empty()) memo.Insert(key, r);
-  }
-  // The validation figure sits after the mask (figure order of the study type).
+  StudyResult r = Compute(p, spec, w, ModelKey(p, w), control);
+  control.Report(1.0, "done");
+  return r;
+}
+
+// The validation figure shows the study's references: drawn after the cache, so that a result
+// serves a study whose references changed.
+void Present(const io::Project& p, const StudySpec& spec, StudyResult& r) {
+  const PdssSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
+  // It sits after the mask (figure order of the study type).
   auto at = std::find_if(r.figures.begin(), r.figures.end(),
                          [](const Figure& f) { return f.name == "mask"; });
   r.figures.insert(at == r.figures.end() ? at : at + 1, ValidationFigure(r, w.orders, spec));
-  control.Report(1.0, "done");
-  return r;
 }
 
 }  // namespace
@@ -691,6 +685,10 @@ StudyType PdssStudyType() {
                      "threads"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
+  t.cache_model_key = [](const io::Project& p, const StudySpec& spec) {
+    return ModelKey(p, ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings")));
+  };
+  t.present = Present;
   return t;
 }
 EW_REGISTER_STUDY_TYPE(PdssStudyType);

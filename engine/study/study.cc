@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 
+#include "core/versions.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -148,13 +149,40 @@ const StudyType* FindStudyType(const std::string& type) {
   return nullptr;
 }
 
+namespace {
+
+StudyResultMemo& Cache() {
+  static StudyResultMemo cache;
+  return cache;
+}
+
+// "" when the type keeps nothing or cannot key this model.
+std::string CacheKey(const StudyType& type, const io::Project& project, const StudySpec& study) {
+  if (!type.cache_model_key) return {};
+  const std::string model = type.cache_model_key(project, study);
+  if (model.empty()) return {};
+  return type.type + "|" + Version() + "|" + model + "|settings=" + study.settings.dump();
+}
+
+}  // namespace
+
 StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& control) {
   auto t0 = std::chrono::steady_clock::now();
   StudyResult r;
   const StudyType* type = FindStudyType(study.type);
   try {
     if (!type) throw InputError(study.path + ".type", "a known study type", study.type);
-    r = type->run(project, study, control);
+    const std::string key = CacheKey(*type, project, study);
+    if (auto hit = key.empty() ? std::nullopt : Cache().Find(key)) {
+      r = std::move(*hit);
+      r.log.push_back("the same model and settings ran before in this session: stored result");
+    } else {
+      r = type->run(project, study, control);
+      if (!key.empty() && r.status == StudyStatus::kOk && !control.Cancelled())
+        Cache().Insert(key, r);
+    }
+    if (type->present && r.status == StudyStatus::kOk && !control.Cancelled())
+      type->present(project, study, r);
     if (control.Cancelled()) {  // keep a study's own account of where it stopped
       if (r.status != StudyStatus::kCancelled || r.message.empty()) r.message = "cancelled by the user";
       r.status = StudyStatus::kCancelled;

@@ -72,6 +72,7 @@ struct RunControl {
 /// The last results by key (model and settings): a study is deterministic, so running it again
 /// with the same model and settings (the UI's re-run, a project whose references changed)
 /// returns the stored result instead of repeating the computation. Thread-safe; keeps 8.
+/// RunStudy owns the one cache of the engine (StudyType::cache_model_key).
 class StudyResultMemo {
  public:
   std::optional<StudyResult> Find(const std::string& key);
@@ -90,6 +91,17 @@ struct StudyType {
   /// Throws InputError for invalid settings (paths start at `settings`).
   std::function<void(const io::Project&, const io::JsonReader& settings)> validate;
   std::function<StudyResult(const io::Project&, const StudySpec&, const RunControl&)> run;
+  /// Set for studies worth keeping (seconds to minutes): RunStudy then keeps their results for
+  /// the session, keyed by the study type, the engine version, this function's value and the
+  /// settings as written. It returns what identifies the model for this study: the model's JSON
+  /// without what the result does not depend on (descriptions, channel names, the value of a
+  /// parameter the study sets itself), "" for a model it does not key (then nothing is kept).
+  /// A hit carries the first run's log (iterations, progress) and says it was stored.
+  std::function<std::string(const io::Project&, const StudySpec&)> cache_model_key;
+  /// Runs after `run` or a cache hit, on an ok result: what depends on the rest of the study's
+  /// spec rather than on its model and settings (a figure of its validation references). May be
+  /// empty.
+  std::function<void(const io::Project&, const StudySpec&, StudyResult&)> present;
 };
 
 /// Every registered study type, sorted by type name.

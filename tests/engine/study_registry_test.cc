@@ -30,7 +30,11 @@ StaticGainSettings ReadStaticGainSettings(const io::Project& p, const io::JsonRe
   return g;
 }
 
+int g_static_gain_runs = 0;      // computations, to see RunStudy's cache at work
+int g_static_gain_presents = 0;
+
 StudyResult RunStaticGain(const io::Project& p, const StudySpec& spec, const RunControl&) {
+  ++g_static_gain_runs;
   const StaticGainSettings g =
       ReadStaticGainSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   const lti::StateSpace& sys = p.model.System();
@@ -53,6 +57,14 @@ StudyType StaticGainStudyType() {
   t.settings_keys = {"input", "output"};
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadStaticGainSettings(p, s); };
   t.run = RunStaticGain;
+  // Kept for the session like the long studies (a real static gain is too cheap to keep).
+  t.cache_model_key = [](const io::Project& p, const StudySpec&) {
+    return p.document.contains("model") ? p.document["model"].dump() : std::string();
+  };
+  t.present = [](const io::Project&, const StudySpec&, StudyResult& r) {
+    ++g_static_gain_presents;
+    r.Set("presented", 1.0);
+  };
   return t;
 }
 EW_REGISTER_STUDY_TYPE(StaticGainStudyType);
@@ -84,6 +96,32 @@ TEST(StudyRegistry, ATypeRegisteredInItsOwnFileRunsLikeTheEngineTypes) {
   EXPECT_NEAR(*gain, 0.9, 1e-12);
   ASSERT_EQ(r.checks.size(), 1u);
   EXPECT_TRUE(r.checks[0].pass);
+}
+
+TEST(StudyRegistry, RunStudyKeepsResultsByModelAndSettings) {
+  const auto project_with = [](const io::Json& settings, double d) {
+    io::Json doc = TwoModeProjectWith({{"name", "dc"}, {"type", "static_gain"}, {"settings", settings}});
+    doc["model"]["D"] = {{d}};
+    return io::ParseProject(doc.dump(), "static_gain.json");
+  };
+  const auto run = [](const io::Project& p) { return RunStudy(p, *p.FindStudy("dc"), RunControl{}); };
+  const io::Project a = project_with({{"input", 0}}, 0.25);
+  const int runs = g_static_gain_runs, presents = g_static_gain_presents;
+  const StudyResult first = run(a);
+  ASSERT_EQ(first.status, StudyStatus::kOk) << first.message;
+  EXPECT_NEAR(*first.Find("static_gain"), 1.15, 1e-12);
+  const StudyResult again = run(a);
+  EXPECT_EQ(g_static_gain_runs, runs + 1) << "the same model and settings are served from the cache";
+  EXPECT_EQ(*again.Find("static_gain"), *first.Find("static_gain"));
+  ASSERT_FALSE(again.log.empty());
+  EXPECT_NE(again.log.back().find("stored result"), std::string::npos);
+  EXPECT_EQ(g_static_gain_presents, presents + 2) << "present runs after the computation and after a hit";
+  EXPECT_EQ(*again.Find("presented"), 1.0);
+  // Another model, or other settings, compute again.
+  const StudyResult other_model = run(project_with({{"input", 0}}, 0.5));
+  EXPECT_NEAR(*other_model.Find("static_gain"), 1.4, 1e-12);
+  run(project_with({{"input", 0}, {"output", 0}}, 0.25));
+  EXPECT_EQ(g_static_gain_runs, runs + 3);
 }
 
 TEST(StudyRegistry, ItsSettingsAreValidatedWhenTheProjectIsRead) {
