@@ -35,8 +35,12 @@ if(EMSCRIPTEN)
   # Shared-memory threads: the browser workbench runs studies off the main thread and sweeps on
   # several workers (the page is cross-origin isolated, web/serve.py). A pool of 4 workers is
   # started with the module so that std::thread starts without waiting for the event loop.
+  # core/parallel.h caps its threads at the pool: a thread beyond it waits for a worker that only
+  # the main thread's event loop can start, and a main thread that joins never gets there.
+  set(EW_WASM_THREAD_POOL 4)
   add_compile_options(-pthread)
-  add_link_options(-pthread -sPTHREAD_POOL_SIZE=4)
+  add_compile_definitions(EW_WASM_THREAD_POOL=${EW_WASM_THREAD_POOL})
+  add_link_options(-pthread -sPTHREAD_POOL_SIZE=${EW_WASM_THREAD_POOL})
 else()
   set(EIGENWORK_WASM OFF)
 endif()

@@ -9,7 +9,7 @@
 #include <numeric>
 
 #include "optim/problem.h"
-#include "pdss/parallel.h"
+#include "core/parallel.h"
 
 namespace ew::cso {
 
@@ -79,9 +79,9 @@ ParetoFront ComputeParetoFront(const PlantFamily& family, const ParetoOptions& o
   std::atomic<bool> cancelled{false};
   std::mutex mu;
   size_t done = 0;
-  pdss::Control control;
+  core::Control control;
   control.cancelled = [&cancelled] { return cancelled.load(); };
-  pdss::ParallelFor(n, options.threads, [&](size_t k) {
+  core::ParallelFor(n, options.threads, [&](size_t k) {
     ParetoPoint& pt = front.points[k];
     pt.p = options.values[k];
     CsoOptions o = options.cso;

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <chrono>
-#include <thread>
+
+#include "core/parallel.h"
 
 namespace ew::modal {
 
@@ -39,36 +39,31 @@ BlockSweepResult SweepBlockWithHole(const BlockSweepOptions& options) {
   ModalOptions modal = options.modal;
   modal.num_modes = options.track_modes;
   modal.ordering.clear();  // per sample: the grid changes with Hy
+  // Samples on the engine's parallel loop (core/parallel.h): handed out one at a time, so that
+  // the costly ones (large holes, nearly equal modes) balance; on_sample runs under its lock.
   std::atomic<bool> stop{false};
-  std::mutex report_mutex;
   size_t finished = 0;
-  auto work = [&](size_t first, size_t stride) {
-    for (size_t s = first; s < n && !stop.load(); s += stride) {
-      structure::BlockWithHoleSpec spec = options.base;
-      spec.Hy_percent = options.hy_percent[s];
-      structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
-      out.mass[s] = m.fe.mass;
-      ModalOptions sample = modal;
-      if (sample.ordering.empty()) sample.ordering = m.NestedDissectionOrdering();
-      out.modes[s] = ComputeModes(m.fe.K, m.fe.M, sample);
-      // The outer-boundary dofs are numbered alike for every Hy (the hole is interior), so the
-      // restricted shapes of different samples are comparable entry by entry.
-      if (out.modes[s].ok()) shapes[s] = RestrictToDofs(out.modes[s].modes, m.outer_boundary_dofs);
-      if (options.on_sample) {
-        std::lock_guard<std::mutex> lock(report_mutex);
-        if (!options.on_sample(++finished, n)) stop.store(true);
-      }
-    }
-  };
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-  const size_t threads = 1;  // no std::thread without pthreads; the browser uses workers instead
-#else
-  const size_t threads = std::min<size_t>(static_cast<size_t>(options.threads), n);
-#endif
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (auto& t : pool) t.join();
+  core::Control control;
+  control.cancelled = [&stop] { return stop.load(); };
+  if (options.on_sample)
+    control.progress = [&](double, const std::string&) {
+      if (!options.on_sample(++finished, n)) stop.store(true);
+    };
+  core::ParallelFor(
+      n, options.threads,
+      [&](size_t s) {
+        structure::BlockWithHoleSpec spec = options.base;
+        spec.Hy_percent = options.hy_percent[s];
+        structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
+        out.mass[s] = m.fe.mass;
+        ModalOptions sample = modal;
+        if (sample.ordering.empty()) sample.ordering = m.NestedDissectionOrdering();
+        out.modes[s] = ComputeModes(m.fe.K, m.fe.M, sample);
+        // The outer-boundary dofs are numbered alike for every Hy (the hole is interior), so the
+        // restricted shapes of different samples are comparable entry by entry.
+        if (out.modes[s].ok()) shapes[s] = RestrictToDofs(out.modes[s].modes, m.outer_boundary_dofs);
+      },
+      control);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stop.load()) {
     out.status = ModalStatus::kCancelled;

@@ -203,7 +203,7 @@ size_t SampleCache::size() const {
 
 SampleSet SampleStructure(const io::StructuralModel& model, const std::vector<std::string>& names,
                           const Eigen::MatrixXd& points, const SamplingOptions& options,
-                          const Control& control, double progress_from, double progress_to) {
+                          const core::Control& control, double progress_from, double progress_to) {
   const auto t0 = std::chrono::steady_clock::now();
   SampleSet set;
   set.names = names;
@@ -222,7 +222,7 @@ SampleSet SampleStructure(const io::StructuralModel& model, const std::vector<st
   }
   // Points that occur twice are solved once.
   std::vector<std::string> messages(n);
-  const bool complete = ParallelFor(
+  const bool complete = core::ParallelFor(
       todo.size(), options.threads,
       [&](size_t t) {
         const size_t s = todo[t];

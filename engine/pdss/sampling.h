@@ -25,7 +25,7 @@
 #include "io/structural_model.h"
 #include "lti/state_space.h"
 #include "modal/modal_state_space.h"
-#include "pdss/parallel.h"
+#include "core/parallel.h"
 
 namespace ew::pdss {
 
@@ -108,7 +108,7 @@ struct SampleSet {
 /// first for input errors with JSON paths; a solver failure or a cancel comes back in the set.
 SampleSet SampleStructure(const io::StructuralModel& model, const std::vector<std::string>& names,
                           const Eigen::MatrixXd& points, const SamplingOptions& options = {},
-                          const Control& control = {}, double progress_from = 0.0,
+                          const core::Control& control = {}, double progress_from = 0.0,
                           double progress_to = 1.0);
 
 enum class ModeOrder { kFrequency, kShape };

@@ -51,7 +51,7 @@ double ResonancePeak(const lti::StateSpace& sys, double omega_n, double zeta) {
 
 ValidationResult ValidatePdss(const PdssModel& model, const Eigen::MatrixXd& points,
                               const std::vector<lti::StateSpace>& true_models,
-                              const ValidationOptions& options, const Control& control,
+                              const ValidationOptions& options, const core::Control& control,
                               double progress_from, double progress_to) {
   if (std::string why = options.Validate(); !why.empty()) throw InputError("validation", why);
   if ((size_t)points.rows() != true_models.size())
@@ -66,7 +66,7 @@ ValidationResult ValidatePdss(const PdssModel& model, const Eigen::MatrixXd& poi
   out.omega = LogGrid(options.w_min, options.w_max, options.frequencies);
   const size_t nv = true_models.size(), M = out.omega.size();
   out.models.assign(nv, {});
-  const bool complete = ParallelFor(
+  const bool complete = core::ParallelFor(
       nv, options.threads,
       [&](size_t j) {
         ModelComparison& c = out.models[j];

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "lti/state_space.h"
-#include "pdss/parallel.h"
+#include "core/parallel.h"
 #include "pdss/pdss_model.h"
 
 namespace ew::pdss {
@@ -62,7 +62,7 @@ std::vector<double> LogGrid(double w_min, double w_max, int points);
 /// Throws ew::InputError for invalid options or mismatched sizes/shapes.
 ValidationResult ValidatePdss(const PdssModel& model, const Eigen::MatrixXd& points,
                               const std::vector<lti::StateSpace>& true_models,
-                              const ValidationOptions& options = {}, const Control& control = {},
+                              const ValidationOptions& options = {}, const core::Control& control = {},
                               double progress_from = 0.0, double progress_to = 1.0);
 
 /// The lowest nonzero natural frequency of the poles [rad/s] (rigid-body poles, |λ| below 1e-8 of

@@ -490,7 +490,7 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const PdssSetti
                     const std::string& model_key, const RunControl& control) {
   const io::StructuralModel model = StudyModel(p, w);
   StudyResult r;
-  pdss::Control ctl;
+  core::Control ctl;
   ctl.cancelled = [&control] { return control.Cancelled(); };
   ctl.progress = [&control](double f, const std::string& what) { control.Report(f, what); };
 

@@ -1,15 +1,13 @@
 // The PDSS building blocks on synthetic data with known answers: the basis of eq. (4-3)–(4-6),
 // the internal parameter scaling, the element classification of §4-2 and the least squares of
 // eq. (4-11)–(4-13) (exact recovery, minimum-norm interpolants), the validation indicators of a
-// model that is exact, and the parallel loop's cancel.
+// model that is exact (the parallel loop they run on: core_parallel_test.cc).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 
 #include "core/input_error.h"
 #include "pdss/element_classification.h"
-#include "pdss/parallel.h"
 #include "pdss/pdss_model.h"
 #include "pdss/polynomial_basis.h"
 #include "pdss/sampling.h"
@@ -251,29 +249,6 @@ TEST(PdssValidation, AnExactModelHasZeroIndicators) {
   EXPECT_NEAR(r.models[10].peak_true, 2.0 / (2 * zeta * wn * wn * std::sqrt(1 - zeta * zeta)),
               1e-6);
   EXPECT_NEAR(FirstEigenfrequency(s1).first, wn, 1e-9);
-}
-
-TEST(PdssParallel, CancelStopsAndErrorsPropagate) {
-  std::atomic<int> ran{0};
-  std::atomic<bool> cancel{false};
-  Control c;
-  c.cancelled = [&] { return cancel.load(); };
-  const bool done = ParallelFor(
-      1000, 2,
-      [&](size_t i) {
-        if (++ran >= 10) cancel = true;
-      },
-      c);
-  EXPECT_FALSE(done);
-  EXPECT_LT(ran.load(), 20);
-  EXPECT_THROW(ParallelFor(10, 2,
-                           [](size_t i) {
-                             if (i == 3) throw InputError("x", "boom");
-                           }),
-               InputError);
-  std::atomic<int> sum{0};
-  EXPECT_TRUE(ParallelFor(100, 3, [&](size_t i) { sum += (int)i; }));
-  EXPECT_EQ(sum.load(), 4950);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// Independent evaluations (structural samples, validation models) spread over a few threads,
-// with progress and cooperative cancellation. The WASM build has pthreads (shared memory);
-// without them everything runs on the calling thread.
+// The engine's one parallel loop: independent evaluations (structural samples of a PDSS fit or a
+// modal sweep, validation models, Pareto points) spread over a few threads, with progress and
+// cooperative cancellation. Every domain uses it (no thread pools of their own). The WASM build
+// has pthreads (shared memory); without them everything runs on the calling thread.
 #pragma once
 
 #include <algorithm>
@@ -13,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-namespace ew::pdss {
+namespace ew::core {
 
 /// Progress and cancel hooks of a long computation (a study adapts its RunControl). Both may be
 /// empty. `progress` is called under a lock, possibly from a worker thread.
@@ -27,11 +28,16 @@ struct Control {
 /// Items are handed out one at a time, so uneven costs balance. Stops handing out items once
 /// control.Cancelled(); returns false then. Reports progress as `what` with the fraction done,
 /// mapped into [from, to]. An exception thrown by body stops the loop and is rethrown here.
+/// In WASM, at most EW_WASM_THREAD_POOL threads in all (the workers started with the module;
+/// one more would wait for the main thread's event loop, which a joining main thread never
+/// reaches: seen as a hang of 16 threads under node).
 inline bool ParallelFor(size_t n, int threads, const std::function<void(size_t)>& body,
                         const Control& control = {}, const std::string& what = "",
                         double from = 0.0, double to = 1.0) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   threads = 1;
+#elif defined(__EMSCRIPTEN_PTHREADS__) && defined(EW_WASM_THREAD_POOL)
+  threads = std::min(threads, EW_WASM_THREAD_POOL);
 #endif
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
@@ -71,4 +77,4 @@ inline bool ParallelFor(size_t n, int threads, const std::function<void(size_t)>
   return done.load() == n;
 }
 
-}  // namespace ew::pdss
+}  // namespace ew::core
