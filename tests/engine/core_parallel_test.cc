@@ -46,14 +46,25 @@ TEST(ParallelFor, StopsHandingOutItemsOnceCancelled) {
 }
 
 TEST(ParallelFor, RethrowsTheFirstExceptionOfABody) {
+  try {
+    ParallelFor(50, 2, [](size_t i) {
+      if (i == 5) throw std::runtime_error("sample 5 failed");
+    });
+    FAIL() << "the exception of item 5 must reach the caller";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "sample 5 failed");
+  }
+  // A thread whose item throws takes no further item: when every item throws, each of the two
+  // threads runs exactly one (which items the others ran before a throw depends on timing).
   std::atomic<int> ran{0};
   EXPECT_THROW(ParallelFor(50, 2,
-                           [&](size_t i) {
+                           [&](size_t) {
                              ran.fetch_add(1);
-                             if (i == 5) throw std::runtime_error("sample 5 failed");
+                             throw std::runtime_error("every sample fails");
                            }),
                std::runtime_error);
-  EXPECT_LT(ran.load(), 50);  // it stopped
+  EXPECT_GE(ran.load(), 1);
+  EXPECT_LE(ran.load(), 2);
 }
 
 }  // namespace
