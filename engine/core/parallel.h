@@ -43,6 +43,7 @@ inline bool ParallelFor(size_t n, int threads, const std::function<void(size_t)>
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex mu;
+  size_t reported = 0;  // guarded by mu
   auto work = [&] {
     for (;;) {
       if (stop.load() || control.Cancelled()) {
@@ -59,9 +60,12 @@ inline bool ParallelFor(size_t n, int threads, const std::function<void(size_t)>
         stop.store(true);
         return;
       }
-      const size_t d = done.fetch_add(1) + 1;
+      done.fetch_add(1);
       if (control.progress) {
         std::lock_guard<std::mutex> lock(mu);
+        // Counted under the lock, so that reports arrive in order (a count taken before the lock
+        // let a thread report 2/10 after another had reported 10/10).
+        const size_t d = ++reported;
         control.progress(from + (to - from) * double(d) / double(n),
                          what + " " + std::to_string(d) + "/" + std::to_string(n));
       }
