@@ -32,7 +32,7 @@ T_WASM := 6 min cold, 4 min warm (links are not cached)
 T_WEB_APP := 5.5 min cold, 1.3 min warm
 T_TESTS := 6.5 min
 
-.PHONY: all deps deps-web build native web web-app test test-native test-wasm test-e2e run desktop \
+.PHONY: docs all deps deps-web build native web web-app test test-native test-wasm test-e2e run desktop \
         validate bench clean
 
 all: build
@@ -84,6 +84,10 @@ run: web-app
 
 desktop: native
 	$(NATIVE)/bin/eigenwork
+
+# The settings reference of docs/schema.md, from the study types' schemas (a test checks it).
+docs: native
+	$(NATIVE)/bin/ew_update_docs docs/schema.md
 
 validate: native
 	python3 scripts/validate.py --bin $(NATIVE)/bin/eigenwork-headless

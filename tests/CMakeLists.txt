@@ -29,6 +29,10 @@ add_executable(engine_tests ${EW_ENGINE_TESTS})
 target_link_libraries(engine_tests PRIVATE ew_engine ew_test_paths GTest::gtest GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
+# `make docs`: the settings reference of docs/schema.md, generated from the engine's schemas.
+add_executable(ew_update_docs support/update_docs.cc)
+target_link_libraries(ew_update_docs PRIVATE ew_engine)
+
 file(GLOB EW_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headless/*_test.cc)
 if(EW_UI_TESTS AND EIGENWORK_BUILD_UI)
   add_executable(headless_tests ${EW_UI_TESTS} support/headless_bin.cc)

@@ -32,7 +32,7 @@ struct OverlaySettings {
 struct BodeSettings {
   long input = 0, output = 0;
   double w_min = 0, w_max = 0;  // 0: automatic from the poles
-  int points = 400;
+  int points = 0;
   std::optional<OverlaySettings> overlay;
 };
 
@@ -97,14 +97,35 @@ OverlaySettings ReadOverlay(const io::Project& p, const io::JsonReader& o) {
   return ov;
 }
 
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("input", SettingKind::kChannel).Default(0).Doc("input of the channel");
+    s.Add("output", SettingKind::kChannel).Output().Default(0).Doc("output of the channel");
+    s.Add("w_min", SettingKind::kPositive).Unit("rad/s").DefaultText("two decades below the poles")
+        .Doc("lower end of the frequency range; give w_min and w_max both or neither");
+    s.Add("w_max", SettingKind::kPositive).Unit("rad/s").DefaultText("two decades above the poles")
+        .Doc("upper end, larger than w_min, at most 12 decades above it");
+    s.Add("points", SettingKind::kInteger).Range(16, 20000).Default(400)
+        .Doc("base points of the log grid (resonances add more)");
+    s.Add("overlay", SettingKind::kCustom).Type("object, lumped models only")
+        .Doc("several systems in one diagram: {\"parameter\": \"m\", \"values\": [0.35, 0.7]} or "
+             "{\"parameter\": \"m\", \"from\": 0.35, \"to\": 1.4, \"count\": 11} (ends included); a plain "
+             "parameter of model.network, derived ones follow; 1 … 32 values, each giving a valid network")
+        .Ref("thesis A figure 2-5");
+    return s;
+  }();
+  return schema;
+}
+
 BodeSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
+  const StudySettings in(Schema(), s, &p.model);
   BodeSettings b;
-  const auto& m = p.model;
-  if (auto r = s.Optional("input")) b.input = ChannelIndex(*r, m.inputs(), m.input_names, "inputs");
-  if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.outputs(), m.output_names, "outputs");
+  b.input = in.Channel("input");
+  b.output = in.Channel("output");
   ReadFrequencyRange(s, &b.w_min, &b.w_max);
-  if (auto r = s.Optional("points")) b.points = (int)r->IntegerInRange(16, 20000);
-  if (auto r = s.Optional("overlay")) b.overlay = ReadOverlay(p, *r);
+  b.points = (int)in.Integer("points");
+  if (in.Has("overlay")) b.overlay = ReadOverlay(p, in.Reader("overlay"));
   return b;
 }
 
@@ -277,7 +298,7 @@ StudyType BodeStudyType() {
       "Bode diagram (magnitude and unwrapped phase) of one channel of the model, optionally "
       "overlaid for several values of a parameter of a lumped model";
   t.figures = {"bode", "pzmap"};
-  t.settings_keys = {"input", "output", "w_min", "w_max", "points", "overlay"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   return t;

@@ -25,6 +25,7 @@
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
 #include "study/registry.h"
+#include "study/common_settings.h"
 #include "study/structural_settings.h"
 
 namespace ew {
@@ -66,101 +67,135 @@ void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::
   }
 }
 
+// The options every method starts from: the study's backend is NLopt SLSQP, the browser's,
+// natively too (the same optima as Ipopt, about 30 times faster on this small problem;
+// docs/validation_notes).
+cso::CsoOptions BaseOptions() {
+  cso::CsoOptions o;
+  o.solver = "NLopt SLSQP";
+  return o;
+}
+
+// The PDSS model of the structure (thesis A chapter 4; the `pdss` study's fit).
+cso::PdssFamilyOptions PdssDefaults() {
+  cso::PdssFamilyOptions o;
+  o.samples = {0.35, 0.7, 1.05, 1.4};
+  o.local.scaling = pdss::ModeScaling::kFirstEntry;
+  o.fit.underdetermined = pdss::Underdetermined::kBasic;
+  o.threads = 1;
+  return o;
+}
+
+// A per-method block of Table 5-2: `starts`, `omega_b0` (its start bandwidth; default
+// start.omega_b), `max_iterations`, and for the nested method the line search's settings.
+void AddMethodBlock(SettingsSchema& s, const std::string& key, const std::string& doc, int starts,
+                    double omega_b0, int max_iterations, bool nested) {
+  const cso::CsoOptions d = BaseOptions();
+  s.Add(key, SettingKind::kObject).Doc(doc).Ref("thesis A Table 5-2");
+  if (!nested) s.Add(key + ".starts", SettingKind::kInteger).Range(1, 10000).Default(starts).Doc("random starts");
+  auto& w = s.Add(key + ".omega_b0", SettingKind::kPositive).Unit("rad/s").Doc("start bandwidth");
+  if (omega_b0 > 0) w.Default(omega_b0);
+  else w.DefaultText("start.omega_b");
+  s.Add(key + ".max_iterations", SettingKind::kInteger).Range(1, 1000000).Default(max_iterations)
+      .Doc("iterations per NLP solve");
+  if (nested) {
+    s.Add(key + ".step0", SettingKind::kPositive).Unit("rad/s").Default(d.step0).Doc("first step s(0) of ωb");
+    s.Add(key + ".delta", SettingKind::kPositive).Unit("rad/s").Default(d.delta).Doc("stop when the step is below δ");
+    s.Add(key + ".max_line_iterations", SettingKind::kInteger).Range(1, 100000).Default(d.max_line_iterations)
+        .Doc("line-search steps");
+  }
+}
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    const cso::CsoOptions d = BaseOptions();
+    SettingsSchema s;
+    s.Add("parameter", SettingKind::kString).Default("m").Doc("the structural parameter p (a plain parameter of the model)");
+    s.Add("input", SettingKind::kChannel).Default(0).Doc("actuator of the plant channel");
+    s.Add("output", SettingKind::kChannel).Output().Default(0).Doc("sensor of the plant channel");
+    AddCsoCommonSettings(s, d);
+    s.Add("start", SettingKind::kObject).Doc("start point; the controller's is the manual design of Table 5-1");
+    s.Add("start.<parameter>", SettingKind::kNumber).Default(d.start.p).Doc("structural parameter");
+    s.Add("start.Kp", SettingKind::kPositive).Default(d.start.kp).Doc("controller gain");
+    s.Add("start.omega_c", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_c).Doc("lead frequency");
+    s.Add("start.omega_b", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_b).Doc("bandwidth");
+    s.Add("alpha", SettingKind::kNonNegative).Default(d.alpha).Doc("weight of the mass").Ref("thesis A eq. (2-4)");
+    AddPdssFamilySettings(s, PdssDefaults(), true);
+    AddMethodBlock(s, "true_model", "method true (p fixed at true_model.<parameter>)", 15, 4.1, 1000, false);
+    s.Add("true_model.<parameter>", SettingKind::kNumber).Default(0.8944).Doc("the fixed structural parameter");
+    AddMethodBlock(s, "pdss_model", "method pdss (all variables on the PDSS model, multi-start)", 15, 4.2, 1000, false);
+    AddMethodBlock(s, "integrated", "methods true_free and integrated", 1, 0, 100, false);
+    AddMethodBlock(s, "nested", "methods nested_half and nested_golden", 1, 0, 100, true);
+    s.Add("methods", SettingKind::kCustom).Type("array of method names")
+        .Default(io::Json(kMethods)).Doc("the columns of Table 5-1 to compute, each once: " +
+                                           io::Json(kMethods).dump());
+    AddBlockMeshSetting(s);
+    return s;
+  }();
+  return schema;
+}
+
 CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
                      "model type \"" + p.model.type + "\"");
-  s.RejectUnknownKeys({"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
-                       "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
-                       "seed", "methods", "mesh"});
+  const StudySettings in(Schema(), s, &p.model);
   CsoSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
-  if (auto v = s.Optional("parameter")) {
-    w.parameter = v->String();
-    if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
-      v->FailMessage("expected " + why);
-  } else if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty()) {
-    s.Required("parameter");  // the default "m" does not fit: ask for it
+  w.parameter = in.String("parameter");
+  if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty()) {
+    if (!in.Has("parameter")) s.Required("parameter");  // the default "m" does not fit: ask for it
+    in.Reader("parameter").FailMessage("expected " + why);
   }
-  if (auto v = s.Optional("input")) w.input = (long)v->IntegerInRange(0, io::StructuralInputs(model) - 1);
-  if (auto v = s.Optional("output")) w.output = (long)v->IntegerInRange(0, io::StructuralOutputs(model) - 1);
+  w.input = in.Channel("input");
+  w.output = in.Channel("output");
 
-  cso::CsoOptions base;
-  // The study's backend by default: NLopt SLSQP, the browser's backend, natively too (the same
-  // optima as Ipopt, about 30 times faster on this small problem; docs/validation_notes).
-  base.solver = "NLopt SLSQP";
-  ReadCsoCommon(s, w.parameter, base);
-  if (auto st = s.Optional("start")) {
-    st->RejectUnknownKeys({w.parameter, "Kp", "omega_c", "omega_b"});
-    if (auto v = st->Optional(w.parameter)) base.start.p = v->Number();
-    if (auto v = st->Optional("Kp")) base.start.kp = v->PositiveNumber();
-    if (auto v = st->Optional("omega_c")) base.start.omega_c = v->PositiveNumber();
-    if (auto v = st->Optional("omega_b")) base.start.omega_b = v->PositiveNumber();
-  }
-  if (auto v = s.Optional("alpha")) base.alpha = v->NonNegativeNumber();
+  cso::CsoOptions base = BaseOptions();
+  ReadCsoCommon(in, base);
+  base.start.p = in.Number("start.<parameter>");
+  base.start.kp = in.Number("start.Kp");
+  base.start.omega_c = in.Number("start.omega_c");
+  base.start.omega_b = in.Number("start.omega_b");
+  base.alpha = in.Number("alpha");
   CheckOptions(s, base, "all");
 
-  // PDSS model of the structure (thesis A chapter 4; the `pdss` study's fit).
-  w.pdss.samples = {0.35, 0.7, 1.05, 1.4};
-  w.pdss.local.scaling = pdss::ModeScaling::kFirstEntry;
-  w.pdss.fit.underdetermined = pdss::Underdetermined::kBasic;
-  w.pdss.threads = 1;
-  if (auto q = s.Optional("pdss")) ReadPdssFamily(*q, model, w.parameter, true, w.pdss);
+  w.pdss = PdssDefaults();
+  ReadPdssFamily(in, model, w.parameter, true, w.pdss);
 
   std::vector<std::string> selected = kMethods;
-  if (auto v = s.Optional("methods")) {
+  if (in.Has("methods")) {
+    const io::JsonReader v = in.Reader("methods");
     selected.clear();
-    for (size_t k = 0; k < v->ArraySize(); ++k) {
-      const std::string m = v->At(k).OneOf({"true", "true_free", "pdss", "integrated", "nested_half",
-                                            "nested_golden"});
+    for (size_t k = 0; k < v.ArraySize(); ++k) {
+      const std::string m = v.At(k).OneOf({"true", "true_free", "pdss", "integrated", "nested_half",
+                                           "nested_golden"});
       if (std::find(selected.begin(), selected.end(), m) != selected.end())
-        v->At(k).Fail("a method not listed before");
+        v.At(k).Fail("a method not listed before");
       selected.push_back(m);
     }
-    if (selected.empty()) v->Fail("at least one method");
+    if (selected.empty()) v.Fail("at least one method");
   }
-  // Per-method blocks (Table 5-2 defaults).
-  auto block = [&](const char* key, cso::CsoOptions o, bool with_p, bool nested) {
-    if (auto b = s.Optional(key)) {
-      std::vector<std::string> keys = {"starts", "omega_b0", "max_iterations"};
-      if (with_p) keys.push_back(w.parameter);
-      if (nested) {
-        keys = {"omega_b0", "step0", "delta", "max_iterations", "max_line_iterations"};
-      }
-      b->RejectUnknownKeys(keys);
-      if (with_p)
-        if (auto v = b->Optional(w.parameter)) o.start.p = v->Number();
-      if (auto v = b->Optional("starts")) o.starts = (int)v->IntegerInRange(1, 10000);
-      if (auto v = b->Optional("omega_b0")) o.start.omega_b = v->PositiveNumber();
-      if (auto v = b->Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
-      if (nested) {
-        if (auto v = b->Optional("step0")) o.step0 = v->PositiveNumber();
-        if (auto v = b->Optional("delta")) o.delta = v->PositiveNumber();
-        if (auto v = b->Optional("max_line_iterations")) o.max_line_iterations = (int)v->IntegerInRange(1, 100000);
-      }
-      CheckOptions(*b, o, key, true, w.parameter);
+  // Per-method blocks (Table 5-2).
+  auto block = [&](const std::string& key, bool with_p, bool nested) {
+    cso::CsoOptions o = base;
+    if (!nested) o.starts = (int)in.Integer(key + ".starts");
+    if (in.Has(key + ".omega_b0") || !Schema().Find(key + ".omega_b0")->default_value.is_null())
+      o.start.omega_b = in.Number(key + ".omega_b0");
+    o.max_iterations = (int)in.Integer(key + ".max_iterations");
+    if (with_p) o.start.p = in.Number(key + ".<parameter>");
+    if (nested) {
+      o.step0 = in.Number(key + ".step0");
+      o.delta = in.Number(key + ".delta");
+      o.max_line_iterations = (int)in.Integer(key + ".max_line_iterations");
     }
+    if (in.Has(key)) CheckOptions(in.Reader(key), o, key, true, w.parameter);
     return o;
   };
-  cso::CsoOptions t = base;
-  t.starts = 15;
-  t.start.omega_b = 4.1;
-  t.max_iterations = 1000;
-  t.start.p = 0.8944;
-  const cso::CsoOptions true_o = block("true_model", t, true, false);
-  cso::CsoOptions q = base;
-  q.starts = 15;
-  q.start.omega_b = 4.2;
-  q.max_iterations = 1000;
-  const cso::CsoOptions pdss_o = block("pdss_model", q, false, false);
-  cso::CsoOptions i = base;
-  i.starts = 1;
-  i.max_iterations = 100;
-  const cso::CsoOptions int_o = block("integrated", i, false, false);
-  cso::CsoOptions n = base;
-  n.max_iterations = 100;
-  const cso::CsoOptions nest_o = block("nested", n, false, true);
+  const cso::CsoOptions true_o = block("true_model", true, false);
+  const cso::CsoOptions pdss_o = block("pdss_model", false, false);
+  const cso::CsoOptions int_o = block("integrated", false, false);
+  const cso::CsoOptions nest_o = block("nested", false, true);
   for (const auto& m : selected) {
     Method x;
     x.name = m;
@@ -445,9 +480,7 @@ StudyType CsoStudyType() {
   t.description = "Controller-structure optimization (thesis A chapter 5): true and PDSS model, "
                   "integrated and nested (dichotomous, golden) methods, Table 5-1";
   t.figures = {"sensitivity", "open_loop", "line_search"};
-  t.settings_keys = {"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
-                     "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
-                     "seed", "methods", "mesh"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   t.cache_model_key = ModelKey;

@@ -26,34 +26,53 @@ constexpr int kBodePoints = 400;
 
 struct LoopSettings {
   long input = 0, output = 0;
-  double kp = 0, omega_c = 0;              // controller, thesis A eq. (2-1)
-  double omega_b = 0, A = 0.001, M = 2.0;  // weight, thesis A eq. (2-8); defaults of §5-1
-  double w_min = 0, w_max = 0;             // figures' frequency range; 0: automatic
-  double t_final = 0;                      // s; 0: automatic from the closed-loop poles
+  double kp = 0, omega_c = 0;      // controller, thesis A eq. (2-1)
+  double omega_b = 0, A = 0, M = 0;  // weight, thesis A eq. (2-8)
+  double w_min = 0, w_max = 0;     // figures' frequency range; 0: automatic
+  double t_final = 0;              // s; 0: automatic from the closed-loop poles
 };
 
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("input", SettingKind::kChannel).Default(0).Doc("input of the plant channel G");
+    s.Add("output", SettingKind::kChannel).Output().Default(0).Doc("output of the plant channel G");
+    s.Add("controller", SettingKind::kObject).Required()
+        .Type("an object {\"type\": \"lead_rolloff\", \"Kp\", \"omega_c\"}")
+        .Doc("the lead/roll-off controller").Ref("thesis A eq. (2-1)");
+    s.Add("controller.type", SettingKind::kChoice).Choices({"lead_rolloff"}).Required();
+    s.Add("controller.Kp", SettingKind::kPositive).Required().Doc("gain");
+    s.Add("controller.omega_c", SettingKind::kPositive).Unit("rad/s").Required().Doc("lead frequency");
+    s.Add("weight", SettingKind::kObject).Required().Type("an object {\"omega_b\", \"A\", \"M\"}")
+        .Doc("the performance weight Wp").Ref("thesis A eq. (2-8)");
+    s.Add("weight.omega_b", SettingKind::kPositive).Unit("rad/s").Required().Doc("bandwidth");
+    s.Add("weight.A", SettingKind::kPositive).Default(0.001).Doc("low-frequency bound of |S|").Ref("thesis A §5-1");
+    s.Add("weight.M", SettingKind::kPositive).Default(2.0).Doc("high-frequency bound of |S|").Ref("thesis A §5-1");
+    s.Add("w_min", SettingKind::kPositive).Unit("rad/s").DefaultText("two decades below the poles of L")
+        .Doc("lower end of the figures' frequency range (margins and norms always use the full range); "
+             "w_min and w_max both or neither");
+    s.Add("w_max", SettingKind::kPositive).Unit("rad/s").DefaultText("two decades above the poles of L")
+        .Doc("upper end, larger than w_min");
+    s.Add("t_final", SettingKind::kPositive).Unit("s")
+        .DefaultText("8 time constants of the slowest closed-loop pole, within 10 … 100 periods of the gain crossover")
+        .Doc("end time of the step responses (1000 samples, exact ZOH)");
+    return s;
+  }();
+  return schema;
+}
+
 LoopSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
+  const StudySettings in(Schema(), s, &p.model);
   LoopSettings b;
-  const auto& m = p.model;
-  if (auto r = s.Optional("input")) b.input = ChannelIndex(*r, m.inputs(), m.input_names, "inputs");
-  if (auto r = s.Optional("output")) b.output = ChannelIndex(*r, m.outputs(), m.output_names, "outputs");
-
-  io::JsonReader c = s.Required("controller");
-  if (!c.IsObject()) c.Fail("an object {\"type\": \"lead_rolloff\", \"Kp\", \"omega_c\"}");
-  c.RejectUnknownKeys({"type", "Kp", "omega_c"});
-  c.Required("type").OneOf({"lead_rolloff"});
-  b.kp = c.Required("Kp").PositiveNumber();
-  b.omega_c = c.Required("omega_c").PositiveNumber();
-
-  io::JsonReader w = s.Required("weight");
-  if (!w.IsObject()) w.Fail("an object {\"omega_b\", \"A\", \"M\"}");
-  w.RejectUnknownKeys({"omega_b", "A", "M"});
-  b.omega_b = w.Required("omega_b").PositiveNumber();
-  if (auto r = w.Optional("A")) b.A = r->PositiveNumber();
-  if (auto r = w.Optional("M")) b.M = r->PositiveNumber();
-
+  b.input = in.Channel("input");
+  b.output = in.Channel("output");
+  b.kp = in.Number("controller.Kp");
+  b.omega_c = in.Number("controller.omega_c");
+  b.omega_b = in.Number("weight.omega_b");
+  b.A = in.Number("weight.A");
+  b.M = in.Number("weight.M");
   ReadFrequencyRange(s, &b.w_min, &b.w_max);
-  if (auto r = s.Optional("t_final")) b.t_final = r->PositiveNumber();
+  if (in.Has("t_final")) b.t_final = in.Number("t_final");
   return b;
 }
 
@@ -289,7 +308,7 @@ StudyType LoopAnalysisStudyType() {
       "with the lead/roll-off controller of eq. (2-1) and the weight Wp of eq. (2-8): "
       "margins, Ms, ||Wp S||, closed-loop poles, step and disturbance responses";
   t.figures = {"open_loop", "sensitivity", "step"};
-  t.settings_keys = {"input", "output", "controller", "weight", "w_min", "w_max", "t_final"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   return t;

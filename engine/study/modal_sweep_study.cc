@@ -6,6 +6,7 @@
 
 #include "modal/block_sweep.h"
 #include "study/registry.h"
+#include "study/common_settings.h"
 #include "study/structural_settings.h"
 
 namespace ew {
@@ -13,23 +14,41 @@ namespace ew {
 namespace {
 
 struct SweepSettings {
-  double from = 5, to = 85, step = 1;
-  int keep_modes = 4, track_modes = 6;
+  double from = 0, to = 0, step = 0;
+  int keep_modes = 0, track_modes = 0;
   int nx = 0, ny = 0;  // 0: the model's mesh
 };
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("hy_from", SettingKind::kNumber).Range(0, 100).Unit("% of Ly").Default(5.0).Doc("first hole height");
+    s.Add("hy_to", SettingKind::kNumber).Range(0, 100).Unit("% of Ly").Default(85.0).Doc("last hole height, >= hy_from");
+    s.Add("hy_step", SettingKind::kPositive).Unit("% of Ly").Default(1.0).Doc("step, at most 1000 samples");
+    s.Add("keep_modes", SettingKind::kInteger).Range(1, 50).Default(4)
+        .Doc("modes kept per sample and re-ordered by MAC on the outer boundary against the first sample")
+        .Ref("thesis A §6-3");
+    s.Add("track_modes", SettingKind::kInteger).Range(1, 60).Default(6)
+        .Doc("modes computed, at least keep_modes, to see a mode enter from above");
+    AddBlockMeshSetting(s);
+    return s;
+  }();
+  return schema;
+}
 
 SweepSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (p.model.type != "block_with_hole")
     throw InputError(s.path(), "a project whose model is a block_with_hole for a modal_sweep",
                      "model type \"" + p.model.type + "\"");
+  const StudySettings in(Schema(), s, &p.model);
   SweepSettings w;
-  if (auto v = s.Optional("hy_from")) w.from = v->NumberInRange(0.0, 100.0);
-  if (auto v = s.Optional("hy_to")) w.to = v->NumberInRange(0.0, 100.0);
-  if (auto v = s.Optional("hy_step")) w.step = v->PositiveNumber();
+  w.from = in.Number("hy_from");
+  w.to = in.Number("hy_to");
+  w.step = in.Number("hy_step");
   if (w.to < w.from) s.Required("hy_to").Fail("a value >= hy_from");
   if ((w.to - w.from) / w.step > 1000) s.Required("hy_step").Fail("a step giving at most 1000 samples");
-  if (auto v = s.Optional("keep_modes")) w.keep_modes = (int)v->IntegerInRange(1, 50);
-  if (auto v = s.Optional("track_modes")) w.track_modes = (int)v->IntegerInRange(1, 60);
+  w.keep_modes = (int)in.Integer("keep_modes");
+  w.track_modes = (int)in.Integer("track_modes");
   if (w.track_modes < w.keep_modes) s.Required("track_modes").Fail("at least keep_modes");
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   return w;
@@ -141,7 +160,7 @@ StudyType ModalSweepStudyType() {
   t.type = "modal_sweep";
   t.description = "Eigenfrequencies of the block with a hole along Hy, shape ordering and mode switches";
   t.figures = {"frequencies"};
-  t.settings_keys = {"hy_from", "hy_to", "hy_step", "keep_modes", "track_modes", "mesh"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   return t;

@@ -12,9 +12,8 @@ namespace ew {
 namespace {
 
 struct OptSettings {
-  std::string problem = "HS071";
-  std::string solver = "auto";
-  int max_iterations = 3000;
+  std::string problem, solver;
+  int max_iterations = 0;
 };
 
 std::vector<std::string> ProblemNames() {
@@ -23,25 +22,31 @@ std::vector<std::string> ProblemNames() {
   return n;
 }
 
+std::vector<std::string> SolverNames() {
+  std::vector<std::string> n = {"auto"};
+  for (const auto& b : optim::AllSolvers()) n.push_back(b->name());
+  return n;
+}
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("problem", SettingKind::kChoice).Choices(ProblemNames()).Default("HS071")
+        .Doc("reference problem with a known optimum (engine/optim/reference_problems.h)");
+    s.Add("solver", SettingKind::kChoice).Choices(SolverNames()).Default("auto")
+        .Doc("backend; auto: the first compiled-in backend that supports the problem");
+    s.Add("max_iterations", SettingKind::kInteger).Range(1, 1000000).Default(3000).Doc("iteration limit");
+    return s;
+  }();
+  return schema;
+}
+
 OptSettings ReadSettings(const io::JsonReader& s) {
+  const StudySettings in(Schema(), s, nullptr);
   OptSettings o;
-  auto list = [](const std::vector<std::string>& v) {
-    std::string l;
-    for (const auto& x : v) l += (l.empty() ? "\"" : ", \"") + x + "\"";
-    return l;
-  };
-  if (auto v = s.Optional("problem")) {
-    o.problem = v->String();
-    auto names = ProblemNames();
-    if (std::find(names.begin(), names.end(), o.problem) == names.end()) v->Fail("one of " + list(names));
-  }
-  if (auto v = s.Optional("solver")) {
-    o.solver = v->String();
-    std::vector<std::string> names = {"auto"};
-    for (const auto& b : optim::AllSolvers()) names.push_back(b->name());
-    if (std::find(names.begin(), names.end(), o.solver) == names.end()) v->Fail("one of " + list(names));
-  }
-  if (auto v = s.Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
+  o.problem = in.String("problem");
+  o.solver = in.String("solver");
+  o.max_iterations = (int)in.Integer("max_iterations");
   return o;
 }
 
@@ -139,7 +144,7 @@ StudyType OptimizationStudyType() {
   t.type = "optimization";
   t.description = "A reference problem of the optimization layer solved by a chosen backend";
   t.figures = {"convergence"};
-  t.settings_keys = {"problem", "solver", "max_iterations"};
+  t.settings = Schema();
   t.validate = [](const io::Project&, const io::JsonReader& s) { ReadSettings(s); };
   t.run = Run;
   return t;

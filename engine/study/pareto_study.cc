@@ -42,6 +42,7 @@
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
 #include "study/registry.h"
+#include "study/common_settings.h"
 #include "study/structural_settings.h"
 
 namespace ew {
@@ -59,18 +60,16 @@ struct ParetoSettings {
   std::string parameter = "Hy_percent";
   cso::ParetoOptions front;
   cso::PdssFamilyOptions pdss;
-  std::vector<pdss::ModeOrder> orderings = {pdss::ModeOrder::kShape};
+  std::vector<pdss::ModeOrder> orderings;
   std::vector<double> true_values;
   std::vector<double> alphas;      // listed α: quantities and table
   std::vector<double> alpha_grid;  // the α sweep figure
-  double contour_alpha = 0.4;
+  double contour_alpha = 0;
   FixedController fixed;
   int nx = 0, ny = 0;  // 0: the model's mesh
 };
 
-const char* OrderingName(pdss::ModeOrder o) {
-  return o == pdss::ModeOrder::kShape ? "shape" : "frequency";
-}
+const char* OrderingName(pdss::ModeOrder o) { return NameOf(ModeOrderNames(), o).c_str(); }
 
 // A value as a quantity-name suffix: 36 -> "36", 35.5 -> "35.5", 0.4 -> "0.4".
 std::string Tag(double v) { return optim::FormatNumber(v); }
@@ -109,24 +108,11 @@ io::StructuralModel StudyModel(const io::Project& p, const ParetoSettings& w) {
   return StructuralModelOnMesh(p, w.nx, w.ny);
 }
 
-ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
-    throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a pareto study",
-                     "model type \"" + p.model.type + "\"");
-  s.RejectUnknownKeys({"parameter", "values", "bounds", "start", "weight", "method", "nested",
-                       "integrated", "pdss", "orderings", "true_model", "alpha", "contour_alpha",
-                       "fixed_controller", "exchange", "solver", "seed", "threads", "mesh"});
-  ParetoSettings w;
-  ReadBlockMesh(p, s, &w.nx, &w.ny);
-  const io::StructuralModel model = StudyModel(p, w);
-  if (p.model.type != "block_with_hole") w.parameter = "m";
-  if (auto v = s.Optional("parameter")) w.parameter = v->String();
-  if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
-    (s.Has("parameter") ? s.Required("parameter") : s).FailMessage("expected " + why);
-
-  cso::CsoOptions& o = w.front.cso;
-  o.solver = "NLopt SLSQP";  // as the cso study: the browser's backend natively too
-  // Eq. (6-2) and §6-5's settings are the defaults (the block of thesis A chapter 6).
+// Eq. (6-2) and §6-5's settings are the defaults (the block of thesis A chapter 6); the backend
+// is the cso study's, NLopt SLSQP, the browser's backend natively too.
+cso::CsoOptions FrontDefaults() {
+  cso::CsoOptions o;
+  o.solver = "NLopt SLSQP";
   o.p = {5, 85};
   o.kp = {1e8, 1e10};
   o.omega_c = {2e3, 5e3};
@@ -138,37 +124,114 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   o.max_iterations = 100;
   o.w_min = 10;
   o.w_max = 1e6;
-  ReadCsoCommon(s, w.parameter, o);
-  if (auto st = s.Optional("start")) {
-    st->RejectUnknownKeys({"Kp", "omega_c", "omega_b"});
-    if (auto v = st->Optional("Kp")) o.start.kp = v->PositiveNumber();
-    if (auto v = st->Optional("omega_c")) o.start.omega_c = v->PositiveNumber();
-    if (auto v = st->Optional("omega_b")) o.start.omega_b = v->PositiveNumber();
+  return o;
+}
+
+// The PDSS model of the block (thesis A §6-4: 4 samples, 4 modes, mo = 3); a lumped model's
+// samples are 4 equally spaced in the bounds, with all its modes.
+cso::PdssFamilyOptions PdssDefaults(bool block, const cso::Interval& p) {
+  cso::PdssFamilyOptions o;
+  o.samples = {5, 32, 59, 85};
+  o.order = 3;
+  o.local.modes = 4;
+  o.local.scaling = pdss::ModeScaling::kMass;
+  o.fit.underdetermined = pdss::Underdetermined::kMinimumNormScaled;
+  if (!block) {
+    o.samples = {p.lower, p.lower + (p.upper - p.lower) / 3, p.lower + 2 * (p.upper - p.lower) / 3, p.upper};
+    o.local.modes = 0;
   }
-  if (auto v = s.Optional("method")) w.front.nested = v->OneOf({"nested", "integrated"}) == std::string("nested");
-  if (auto n = s.Optional("nested")) {
-    n->RejectUnknownKeys({"lambda", "step0", "delta", "starts", "max_iterations", "max_line_iterations"});
-    if (auto v = n->Optional("lambda")) {
-      o.lambda = v->NumberInRange(0.0, 1.0);
-      if (!(o.lambda > 0 && o.lambda < 1)) v->Fail("a step reduction in (0, 1)");
-    }
-    if (auto v = n->Optional("step0")) o.step0 = v->PositiveNumber();
-    if (auto v = n->Optional("delta")) o.delta = v->PositiveNumber();
-    if (w.front.nested) {
-      if (auto v = n->Optional("starts")) o.starts = (int)v->IntegerInRange(1, 10000);
-      if (auto v = n->Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
-    }
-    if (auto v = n->Optional("max_line_iterations")) o.max_line_iterations = (int)v->IntegerInRange(1, 100000);
-  }
-  if (auto n = s.Optional("integrated")) {
-    n->RejectUnknownKeys({"starts", "max_iterations"});
-    if (!w.front.nested) {
-      if (auto v = n->Optional("starts")) o.starts = (int)v->IntegerInRange(1, 10000);
-      if (auto v = n->Optional("max_iterations")) o.max_iterations = (int)v->IntegerInRange(1, 1000000);
-    }
-  }
-  if (auto v = s.Optional("threads")) w.front.threads = (int)v->IntegerInRange(1, 64);
-  w.pdss.threads = w.front.threads;
+  return o;
+}
+
+const char* kValuesType = "array of numbers, or {from, to, step}";
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    const cso::CsoOptions d = FrontDefaults();
+    const cso::ParetoOptions f;
+    SettingsSchema s;
+    s.Add("parameter", SettingKind::kString).DefaultText("Hy_percent (block_with_hole), m (lumped)")
+        .Doc("the structural parameter of the front");
+    s.Add("values", SettingKind::kCustom).Type(kValuesType).DefaultText("every integer in the bounds")
+        .Doc("parameter values of the front, in the bounds, at most 2000");
+    AddCsoCommonSettings(s, d);
+    s.Add("start", SettingKind::kObject).Doc("start of the controller and bandwidth at each value");
+    s.Add("start.Kp", SettingKind::kPositive).Default(d.start.kp).Doc("controller gain");
+    s.Add("start.omega_c", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_c).Doc("lead frequency");
+    s.Add("start.omega_b", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_b).Doc("bandwidth");
+    s.Add("method", SettingKind::kChoice).Choices({"nested", "integrated"}).Default("nested")
+        .Doc("optimization at each value").Ref("thesis A §5-2, §5-3");
+    s.Add("nested", SettingKind::kObject).Doc("the nested method").Ref("thesis A §5-3");
+    s.Add("nested.lambda", SettingKind::kNumber).Range(0, 1).Default(d.lambda)
+        .Doc("step reduction in (0, 1): 0.5 dichotomous, 0.618 golden").Ref("thesis A eq. (5-4)");
+    s.Add("nested.step0", SettingKind::kPositive).Unit("rad/s").Default(d.step0).Doc("first step s(0) of ωb");
+    s.Add("nested.delta", SettingKind::kPositive).Unit("rad/s").Default(d.delta).Doc("stop when the step is below δ");
+    s.Add("nested.starts", SettingKind::kInteger).Range(1, 10000).Default(d.starts).Doc("random starts");
+    s.Add("nested.max_iterations", SettingKind::kInteger).Range(1, 1000000).Default(d.max_iterations)
+        .Doc("iterations per NLP solve");
+    s.Add("nested.max_line_iterations", SettingKind::kInteger).Range(1, 100000).Default(d.max_line_iterations)
+        .Doc("line-search steps");
+    s.Add("integrated", SettingKind::kObject).Doc("the integrated method").Ref("thesis A §5-2");
+    s.Add("integrated.starts", SettingKind::kInteger).Range(1, 10000).Default(d.starts).Doc("random starts");
+    s.Add("integrated.max_iterations", SettingKind::kInteger).Range(1, 1000000).Default(d.max_iterations)
+        .Doc("iterations per NLP solve");
+    AddPdssFamilySettings(s, PdssDefaults(true, d.p), false, "5, 32, 59, 85 (block), 4 equally spaced in the bounds (lumped)",
+                          "4 (block), all computed (lumped)");
+    s.Add("orderings", SettingKind::kCustom).Type("array of \"shape\", \"frequency\"").Default(io::Json::array({"shape"}))
+        .Doc("mode orderings of the PDSS model, one front each").Ref("thesis A §3-3");
+    s.Add("true_model", SettingKind::kObject).Doc("points confirmed on the true model").Ref("thesis A Table 6-4");
+    s.Add("true_model.values", SettingKind::kCustom).Type(kValuesType).DefaultText("none")
+        .Doc("values where the structure is re-solved");
+    s.Add("alpha", SettingKind::kObject).Doc("the optimum against the mass weight α").Ref("thesis A eq. (2-4)");
+    s.Add("alpha.values", SettingKind::kNumbers).DefaultText("none").Doc("α of the quantities and table, each >= 0");
+    s.Add("alpha.grid", SettingKind::kObject).DefaultText("0 … 10 by 0.025").Doc("α of the sweep figure");
+    s.Add("alpha.grid.from", SettingKind::kNonNegative).Required();
+    s.Add("alpha.grid.to", SettingKind::kNonNegative).Required().Doc("> from");
+    s.Add("alpha.grid.count", SettingKind::kInteger).Range(2, 100000).Required();
+    s.Add("contour_alpha", SettingKind::kNonNegative).Default(0.4).Doc("α of the contour figure").Ref("thesis A figure 6-12");
+    s.Add("fixed_controller", SettingKind::kObject).Doc("one controller on several structures").Ref("thesis A §6-7");
+    s.Add("fixed_controller.at", SettingKind::kNumber).Doc("a value of the front whose optimum gives Kp, omega_c, omega_b");
+    s.Add("fixed_controller.Kp", SettingKind::kPositive).Doc("or the controller itself (with omega_c, omega_b)");
+    s.Add("fixed_controller.omega_c", SettingKind::kPositive).Unit("rad/s");
+    s.Add("fixed_controller.omega_b", SettingKind::kPositive).Unit("rad/s");
+    s.Add("fixed_controller.values", SettingKind::kCustom).Type(kValuesType).Required()
+        .Doc("structures to evaluate it on, at most 50");
+    s.Add("threads", SettingKind::kInteger).Range(1, 64).Default(f.threads).Doc("points solved in parallel");
+    AddBlockMeshSetting(s);
+    return s;
+  }();
+  return schema;
+}
+
+ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
+  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+    throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a pareto study",
+                     "model type \"" + p.model.type + "\"");
+  const StudySettings in(Schema(), s, &p.model);
+  ParetoSettings w;
+  ReadBlockMesh(p, s, &w.nx, &w.ny);
+  const io::StructuralModel model = StudyModel(p, w);
+  const bool block = p.model.type == "block_with_hole";
+  w.parameter = in.Has("parameter") ? in.String("parameter") : block ? "Hy_percent" : "m";
+  if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
+    (s.Has("parameter") ? s.Required("parameter") : s).FailMessage("expected " + why);
+
+  cso::CsoOptions& o = w.front.cso;
+  o = FrontDefaults();
+  ReadCsoCommon(in, o);
+  o.start.kp = in.Number("start.Kp");
+  o.start.omega_c = in.Number("start.omega_c");
+  o.start.omega_b = in.Number("start.omega_b");
+  w.front.nested = in.String("method") == "nested";
+  o.lambda = in.Number("nested.lambda");
+  if (!(o.lambda > 0 && o.lambda < 1)) in.Reader("nested.lambda").Fail("a step reduction in (0, 1)");
+  o.step0 = in.Number("nested.step0");
+  o.delta = in.Number("nested.delta");
+  const std::string method = w.front.nested ? "nested" : "integrated";
+  o.starts = (int)in.Integer(method + ".starts");
+  o.max_iterations = (int)in.Integer(method + ".max_iterations");
+  o.max_line_iterations = (int)in.Integer("nested.max_line_iterations");
+  w.front.threads = (int)in.Integer("threads");
 
   // The values of the front: every admissible value on the mesh in the bounds by default.
   auto check_point = [&](double v, const std::string& path) {
@@ -185,8 +248,8 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
     }
     return v;
   };
-  if (auto v = s.Optional("values")) {
-    w.front.values = read_points(*v, 2000);
+  if (in.Has("values")) {
+    w.front.values = read_points(in.Reader("values"), 2000);
   } else {
     for (double x = o.p.lower; x <= o.p.upper + 1e-9; x += 1.0) w.front.values.push_back(x);
     for (size_t k = 0; k < w.front.values.size(); ++k) check_point(w.front.values[k], s.path() + ".values");
@@ -194,72 +257,55 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   o.start.p = w.front.values[0];
   if (auto bad = w.front.Validate()) throw InputError(s.path() + "." + bad->field, bad->message);
 
-  // PDSS model (thesis A §6-4: 4 samples, 4 modes, mo = 3).
-  w.pdss.samples = {5, 32, 59, 85};
-  w.pdss.order = 3;
-  w.pdss.local.modes = 4;
-  w.pdss.local.scaling = pdss::ModeScaling::kMass;
-  w.pdss.fit.underdetermined = pdss::Underdetermined::kMinimumNormScaled;
-  if (p.model.type != "block_with_hole") {
-    w.pdss.samples = {o.p.lower, o.p.lower + (o.p.upper - o.p.lower) / 3,
-                      o.p.lower + 2 * (o.p.upper - o.p.lower) / 3, o.p.upper};
-    w.pdss.local.modes = 0;
+  w.pdss = PdssDefaults(block, o.p);
+  w.pdss.threads = w.front.threads;
+  ReadPdssFamily(in, model, w.parameter, false, w.pdss);
+  const io::Json& default_orderings = Schema().Find("orderings")->default_value;
+  const io::JsonReader ord = in.Has("orderings") ? in.Reader("orderings")
+                                                 : io::JsonReader(default_orderings, s.path() + ".orderings");
+  for (size_t k = 0; k < ord.ArraySize(); ++k) {
+    const pdss::ModeOrder m = ValueOf(ModeOrderNames(), ord.At(k).OneOf({"shape", "frequency"}));
+    if (std::find(w.orderings.begin(), w.orderings.end(), m) != w.orderings.end())
+      ord.At(k).Fail("an ordering not listed before");
+    w.orderings.push_back(m);
   }
-  if (auto q = s.Optional("pdss")) ReadPdssFamily(*q, model, w.parameter, false, w.pdss);
-  if (auto v = s.Optional("orderings")) {
-    w.orderings.clear();
-    for (size_t k = 0; k < v->ArraySize(); ++k) {
-      const pdss::ModeOrder m = v->At(k).OneOf({"shape", "frequency"}) == std::string("shape")
-                                    ? pdss::ModeOrder::kShape : pdss::ModeOrder::kFrequency;
-      if (std::find(w.orderings.begin(), w.orderings.end(), m) != w.orderings.end())
-        v->At(k).Fail("an ordering not listed before");
-      w.orderings.push_back(m);
-    }
-    if (w.orderings.empty()) v->Fail("at least one ordering");
-  }
-  if (auto t = s.Optional("true_model")) {
-    t->RejectUnknownKeys({"values"});
-    if (auto v = t->Optional("values")) w.true_values = read_points(*v, 2000);
+  if (w.orderings.empty()) ord.Fail("at least one ordering");
+  if (in.Has("true_model.values")) w.true_values = read_points(in.Reader("true_model.values"), 2000);
+  if (in.Has("alpha.values")) {
+    const std::vector<double> x = in.Numbers("alpha.values");
+    for (size_t k = 0; k < x.size(); ++k)
+      if (!(x[k] >= 0)) in.Reader("alpha.values").At(k).Fail("a non-negative weight");
+    w.alphas = x;
   }
   w.alpha_grid.clear();
-  for (int k = 0; k <= 400; ++k) w.alpha_grid.push_back(k * 0.025);  // α = 0 … 10
-  if (auto a = s.Optional("alpha")) {
-    a->RejectUnknownKeys({"values", "grid"});
-    if (auto v = a->Optional("values")) {
-      const Eigen::VectorXd x = v->Vector();
-      for (long k = 0; k < x.size(); ++k)
-        if (!(x[k] >= 0)) v->At(k).Fail("a non-negative weight");
-      w.alphas.assign(x.data(), x.data() + x.size());
-    }
-    if (auto g = a->Optional("grid")) {
-      g->RejectUnknownKeys({"from", "to", "count"});
-      const double from = g->Required("from").NonNegativeNumber();
-      const double to = g->Required("to").NonNegativeNumber();
-      const long n = (long)g->Required("count").IntegerInRange(2, 100000);
-      if (!(to > from)) g->Required("to").Fail("a value > from");
-      w.alpha_grid.clear();
-      for (long k = 0; k < n; ++k) w.alpha_grid.push_back(from + (to - from) * k / double(n - 1));
-    }
+  if (in.Has("alpha.grid")) {
+    const double from = in.Number("alpha.grid.from"), to = in.Number("alpha.grid.to");
+    const long n = in.Integer("alpha.grid.count");
+    if (!(to > from)) in.Reader("alpha.grid.to").Fail("a value > from");
+    for (long k = 0; k < n; ++k) w.alpha_grid.push_back(from + (to - from) * k / double(n - 1));
+  } else {
+    for (int k = 0; k <= 400; ++k) w.alpha_grid.push_back(k * 0.025);  // α = 0 … 10
   }
-  if (auto v = s.Optional("contour_alpha")) w.contour_alpha = v->NonNegativeNumber();
-  if (auto f = s.Optional("fixed_controller")) {
-    f->RejectUnknownKeys({"at", "Kp", "omega_c", "omega_b", "values"});
+  w.contour_alpha = in.Number("contour_alpha");
+  if (in.Has("fixed_controller")) {
+    const io::JsonReader f = in.Reader("fixed_controller");
     w.fixed.enabled = true;
-    if (auto at = f->Optional("at")) {
+    if (in.Has("fixed_controller.at")) {
       // The optimum of the front at this value (§6-7: "based on the controlled-structure with
       // m ≈ 605 kg"): Kp, ωc and the ωb of Wp.
-      if (f->Has("Kp") || f->Has("omega_c") || f->Has("omega_b"))
-        at->Fail("either `at` (a value of the front) or Kp, omega_c, omega_b, not both");
-      w.fixed.at = at->Number();
+      const io::JsonReader at = in.Reader("fixed_controller.at");
+      if (f.Has("Kp") || f.Has("omega_c") || f.Has("omega_b"))
+        at.Fail("either `at` (a value of the front) or Kp, omega_c, omega_b, not both");
+      w.fixed.at = at.Number();
       if (std::none_of(w.front.values.begin(), w.front.values.end(),
                        [&](double v) { return std::abs(v - w.fixed.at) < 1e-9; }))
-        at->Fail("one of the front's values");
+        at.Fail("one of the front's values");
     } else {
-      w.fixed.kp = f->Required("Kp").PositiveNumber();
-      w.fixed.omega_c = f->Required("omega_c").PositiveNumber();
-      w.fixed.omega_b = f->Required("omega_b").PositiveNumber();
+      w.fixed.kp = f.Required("Kp").PositiveNumber();
+      w.fixed.omega_c = f.Required("omega_c").PositiveNumber();
+      w.fixed.omega_b = f.Required("omega_b").PositiveNumber();
     }
-    w.fixed.values = read_points(f->Required("values"), 50);
+    w.fixed.values = read_points(in.Reader("fixed_controller.values"), 50);
   }
   return w;
 }
@@ -755,9 +801,7 @@ StudyType ParetoStudyType() {
                   "optimal mass against alpha, objective contours, a fixed controller";
   t.figures = {"pareto", "alpha_sweep", "contour", "optimum_loop", "optimum_sensitivity",
                "optimum_step", "fixed_controller"};
-  t.settings_keys = {"parameter", "values", "bounds", "start", "weight", "method", "nested",
-                     "integrated", "pdss", "orderings", "true_model", "alpha", "contour_alpha",
-                     "fixed_controller", "exchange", "solver", "seed", "threads", "mesh"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   t.cache_model_key = ModelKey;

@@ -31,6 +31,7 @@
 #include "pdss/sampling.h"
 #include "pdss/validation.h"
 #include "study/registry.h"
+#include "study/common_settings.h"
 #include "study/structural_settings.h"
 
 namespace ew {
@@ -43,15 +44,15 @@ using pdss::ModeScaling;
 struct PdssSettings {
   std::vector<std::string> names;
   Eigen::MatrixXd points;  // N × np
-  std::vector<int> orders = {1, 2, 3, 4, 5};
+  std::vector<int> orders;
   pdss::LocalModelOptions local;
   pdss::PdssOptions fit;
   pdss::ValidationOptions validation;
-  int validation_points = 0;  // per parameter; 0: 101
-  int figure_order = 3;
-  int error_curves = 25;
+  int validation_points = 0;  // per parameter
+  int figure_order = 0;
+  int error_curves = 0;
   int nx = 0, ny = 0;
-  int threads = 2;
+  int threads = 0;
 };
 
 // The structural model the study samples (the mesh setting applied).
@@ -59,11 +60,65 @@ io::StructuralModel StudyModel(const io::Project& p, const PdssSettings& w) {
   return StructuralModelOnMesh(p, w.nx, w.ny);
 }
 
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    const pdss::LocalModelOptions local;
+    const pdss::PdssOptions fit;
+    const pdss::ValidationOptions validation;
+    SettingsSchema s;
+    s.Add("parameters", SettingKind::kCustom).Required()
+        .Type("array of {name, values} or {name, from, to, samples}")
+        .Doc("1 … 4 plain parameters of the model and their sample values; the samples are the tensor "
+             "grid of the per-parameter values unless `points` lists them");
+    s.Add("points", SettingKind::kCustom).Type("array of [p1, p2, …]").DefaultText("the tensor grid")
+        .Doc("explicit sample points, at least 2");
+    s.Add("orders", SettingKind::kCustom).Type("array of integers 0 … 8").Default(io::Json::array({1, 2, 3, 4, 5}))
+        .Doc("polynomial orders mo to fit, each once");
+    s.Add("ordering", SettingKind::kChoice).Choices(NamesOf(ModeOrderNames()))
+        .Default(NameOf(ModeOrderNames(), local.order)).Doc("mode ordering of the local models").Ref("thesis A §3-3");
+    s.Add("modes", SettingKind::kCustom).Type("integer 1 … the modes the model computes").DefaultText("all computed")
+        .Doc("modes per local model");
+    s.Add("scaling", SettingKind::kChoice).Choices(NamesOf(ModeScalingNames()))
+        .Default(NameOf(ModeScalingNames(), local.scaling)).Doc("mass: φᵀMφ = 1; first_entry: eq. (3-14)/(3-15)")
+        .Ref("thesis A §3-2");
+    s.Add("underdetermined", SettingKind::kChoice).Choices(NamesOf(UnderdeterminedNames()))
+        .Default(NameOf(UnderdeterminedNames(), fit.underdetermined))
+        .Doc("fit of an element with fewer samples than coefficients (N < j_max)").Ref("thesis A eq. (4-13)");
+    s.Add("classification", SettingKind::kObject).Type("an object {sigma_tolerance, zero_tolerance, relative}")
+        .Doc("element classification").Ref("thesis A §4-2, eq. (4-20), (4-21)");
+    s.Add("classification.sigma_tolerance", SettingKind::kNonNegative).Default(fit.classification.sigma_tolerance)
+        .Doc("an element whose spread is below it is constant");
+    s.Add("classification.zero_tolerance", SettingKind::kNonNegative).Default(fit.classification.zero_tolerance)
+        .Doc("an element below it is zero");
+    s.Add("classification.relative", SettingKind::kBoolean).Default(fit.classification.relative)
+        .Doc("tolerances relative to the element's largest value");
+    s.Add("validation", SettingKind::kObject).Type("an object {points, w_min, w_max, frequencies}")
+        .Doc("validation models between the samples").Ref("thesis A §4-4");
+    s.Add("validation.points", SettingKind::kInteger).Range(2, 5000).Default(101)
+        .Doc("per parameter over the sample range, at most 20000 models in all");
+    s.Add("validation.w_min", SettingKind::kPositive).Unit("rad/s").DefaultText("from the poles")
+        .Doc("frequency range of the gap indicators; w_min and w_max both or neither");
+    s.Add("validation.w_max", SettingKind::kPositive).Unit("rad/s").DefaultText("from the poles");
+    s.Add("validation.frequencies", SettingKind::kInteger).Range(2, 20000).Default(validation.frequencies)
+        .Doc("frequencies of the ν-gap evaluation");
+    s.Add("figure_order", SettingKind::kInteger).Range(0, 8).Default(3)
+        .Doc("the mo of the element, error and eigenfrequency figures (the highest fitted if 3 is not)");
+    s.Add("error_curves", SettingKind::kInteger).Range(0, 1000).Default(25)
+        .Doc("validation models figure 4-4 (left) draws");
+    AddBlockMeshSetting(s);
+    s.Add("threads", SettingKind::kInteger).Range(1, 64).Default(2)
+        .Doc("worker threads for the samples and the validation models");
+    return s;
+  }();
+  return schema;
+}
+
 PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
     throw InputError(s.path(),
                      "a project whose model is lumped or block_with_hole for a pdss study",
                      "model type \"" + p.model.type + "\"");
+  const StudySettings in(Schema(), s, &p.model);
   PdssSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
@@ -114,48 +169,25 @@ PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
     pdss::CheckParameterPoint(model, w.names, w.points.row(k).transpose(), path);
   }
 
-  if (auto v = s.Optional("orders")) {
-    w.orders.clear();
-    for (size_t k = 0; k < v->ArraySize(); ++k) {
-      const int mo = (int)v->At(k).IntegerInRange(0, 8);
-      if (std::find(w.orders.begin(), w.orders.end(), mo) != w.orders.end())
-        v->At(k).Fail("an order not listed before");
-      w.orders.push_back(mo);
-    }
-    if (w.orders.empty()) v->Fail("at least one order");
+  const io::Json& default_orders = Schema().Find("orders")->default_value;
+  const io::JsonReader orders = in.Has("orders") ? in.Reader("orders") : io::JsonReader(default_orders, "orders");
+  for (size_t k = 0; k < orders.ArraySize(); ++k) {
+    const int mo = (int)orders.At(k).IntegerInRange(0, 8);
+    if (std::find(w.orders.begin(), w.orders.end(), mo) != w.orders.end())
+      orders.At(k).Fail("an order not listed before");
+    w.orders.push_back(mo);
   }
-  if (auto v = s.Optional("ordering"))
-    w.local.order =
-        v->OneOf({"frequency", "shape"}) == "shape" ? ModeOrder::kShape : ModeOrder::kFrequency;
-  const long computed = model.modal.solver.num_modes;
-  if (auto v = s.Optional("modes")) w.local.modes = (int)v->IntegerInRange(1, computed);
-  if (auto v = s.Optional("scaling"))
-    w.local.scaling = v->OneOf({"mass", "first_entry"}) == "first_entry" ? ModeScaling::kFirstEntry
-                                                                         : ModeScaling::kMass;
-  if (auto v = s.Optional("underdetermined")) {
-    const std::string u = v->OneOf({"minimum_norm", "minimum_norm_scaled", "basic"});
-    w.fit.underdetermined = u == "basic"                 ? pdss::Underdetermined::kBasic
-                            : u == "minimum_norm_scaled" ? pdss::Underdetermined::kMinimumNormScaled
-                                                         : pdss::Underdetermined::kMinimumNorm;
-  }
-  if (auto c = s.Optional("classification")) {
-    if (!c->IsObject()) c->Fail("an object {sigma_tolerance, zero_tolerance, relative}");
-    c->RejectUnknownKeys({"sigma_tolerance", "zero_tolerance", "relative"});
-    if (auto v = c->Optional("sigma_tolerance"))
-      w.fit.classification.sigma_tolerance = v->NonNegativeNumber();
-    if (auto v = c->Optional("zero_tolerance"))
-      w.fit.classification.zero_tolerance = v->NonNegativeNumber();
-    if (auto v = c->Optional("relative")) w.fit.classification.relative = v->Boolean();
-  }
-  if (auto v = s.Optional("validation")) {
-    if (!v->IsObject()) v->Fail("an object {points, w_min, w_max, frequencies}");
-    v->RejectUnknownKeys({"points", "w_min", "w_max", "frequencies"});
-    if (auto x = v->Optional("points")) w.validation_points = (int)x->IntegerInRange(2, 5000);
-    ReadFrequencyRange(*v, &w.validation.w_min, &w.validation.w_max);
-    if (auto x = v->Optional("frequencies"))
-      w.validation.frequencies = (int)x->IntegerInRange(2, 20000);
-  }
-  if (w.validation_points == 0) w.validation_points = 101;
+  if (w.orders.empty()) orders.Fail("at least one order");
+  w.local.order = ValueOf(ModeOrderNames(), in.String("ordering"));
+  if (in.Has("modes")) w.local.modes = (int)in.Reader("modes").IntegerInRange(1, model.modal.solver.num_modes);
+  w.local.scaling = ValueOf(ModeScalingNames(), in.String("scaling"));
+  w.fit.underdetermined = ValueOf(UnderdeterminedNames(), in.String("underdetermined"));
+  w.fit.classification.sigma_tolerance = in.Number("classification.sigma_tolerance");
+  w.fit.classification.zero_tolerance = in.Number("classification.zero_tolerance");
+  w.fit.classification.relative = in.Boolean("classification.relative");
+  w.validation_points = (int)in.Integer("validation.points");
+  if (in.Has("validation")) ReadFrequencyRange(in.Reader("validation"), &w.validation.w_min, &w.validation.w_max);
+  w.validation.frequencies = (int)in.Integer("validation.frequencies");
   long nv = 1;
   for (size_t i = 0; i < np; ++i) nv *= w.validation_points;
   if (nv > 20000) {
@@ -167,15 +199,13 @@ PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
         "the default 101 validation points per parameter give more than 20000 models; set "
         "validation.points");
   }
-  if (auto v = s.Optional("figure_order")) {
-    w.figure_order = (int)v->IntegerInRange(0, 8);
-    if (std::find(w.orders.begin(), w.orders.end(), w.figure_order) == w.orders.end())
-      v->Fail("one of the fitted orders");
-  } else if (std::find(w.orders.begin(), w.orders.end(), w.figure_order) == w.orders.end()) {
+  w.figure_order = (int)in.Integer("figure_order");
+  if (std::find(w.orders.begin(), w.orders.end(), w.figure_order) == w.orders.end()) {
+    if (in.Has("figure_order")) in.Reader("figure_order").Fail("one of the fitted orders");
     w.figure_order = w.orders.back();
   }
-  if (auto v = s.Optional("error_curves")) w.error_curves = (int)v->IntegerInRange(0, 1000);
-  if (auto v = s.Optional("threads")) w.threads = (int)v->IntegerInRange(1, 64);
+  w.error_curves = (int)in.Integer("error_curves");
+  w.threads = (int)in.Integer("threads");
   w.validation.threads = w.threads;
   return w;
 }
@@ -679,10 +709,7 @@ StudyType PdssStudyType() {
       "for each order mo, validation indicators r2, E_tot, E_vg_inf, E_vg2 (thesis A ch. 4)";
   t.figures = {"elements_A", "elements_B", "elements_C",    "mask",
                "validation", "error",      "eigenfrequency"};
-  t.settings_keys = {"parameters", "points",       "orders",          "ordering",
-                     "modes",      "scaling",      "underdetermined", "classification",
-                     "validation", "figure_order", "error_curves",    "mesh",
-                     "threads"};
+  t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSettings(p, s); };
   t.run = Run;
   t.cache_model_key = [](const io::Project& p, const StudySpec& spec) {

@@ -115,6 +115,7 @@ Registered& Registry() {
 bool RegisterStudyType(StudyType (*factory)(), const char* where) {
   Registered& r = Registry();
   StudyType t = factory();
+  if (t.settings_keys.empty()) t.settings_keys = t.settings.KeysOf("");
   auto pos = std::lower_bound(r.types.begin(), r.types.end(), t.type,
                               [](const StudyType& a, const std::string& b) { return a.type < b; });
   const size_t at = static_cast<size_t>(pos - r.types.begin());
@@ -161,7 +162,7 @@ std::string CacheKey(const StudyType& type, const io::Project& project, const St
   if (!type.cache_model_key) return {};
   const std::string model = type.cache_model_key(project, study);
   if (model.empty()) return {};
-  return type.type + "|" + Version() + "|" + model + "|settings=" + study.settings.dump();
+  return type.type + "|" + Version() + "|" + model + "|settings=" + type.settings.WithDefaults(study.settings).dump();
 }
 
 }  // namespace

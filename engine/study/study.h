@@ -15,6 +15,7 @@
 
 #include "io/project.h"
 #include "study/figure.h"
+#include "study/settings_schema.h"
 
 namespace ew {
 
@@ -87,13 +88,16 @@ struct StudyType {
   std::string type;
   std::string description;
   std::vector<std::string> figures;  // figure names it can produce
+  /// The settings it reads (study/settings_schema.h): validation, defaults, docs/schema.md and the
+  /// workbench's form. Its top-level keys are `settings_keys` when those are not given.
+  SettingsSchema settings;
   std::vector<std::string> settings_keys;
   /// Throws InputError for invalid settings (paths start at `settings`).
   std::function<void(const io::Project&, const io::JsonReader& settings)> validate;
   std::function<StudyResult(const io::Project&, const StudySpec&, const RunControl&)> run;
   /// Set for studies worth keeping (seconds to minutes): RunStudy then keeps their results for
   /// the session, keyed by the study type, the engine version, this function's value and the
-  /// settings as written. It returns what identifies the model for this study: the model's JSON
+  /// settings with the schema's defaults filled in. It returns what identifies the model for this study: the model's JSON
   /// without what the result does not depend on (descriptions, channel names, the value of a
   /// parameter the study sets itself), "" for a model it does not key (then nothing is kept).
   /// A hit carries the first run's log (iterations, progress) and says it was stored.

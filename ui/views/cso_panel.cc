@@ -4,16 +4,38 @@
 
 #include <cmath>
 
+#include "cso/cso_problem.h"
+
 namespace ew::ui {
 
 namespace {
 
-// The bounds the studies use when the settings leave them out (docs/schema.md): the cso study's
-// (2-mass showcase, eq. (2-16)) and the pareto study's (eq. (6-2)).
-constexpr double kCsoBounds[4][2] = {{0.35, 1.4}, {1e-2, 1e4}, {1e-2, 1e3}, {1e-2, 1e3}};
-constexpr double kParetoBounds[4][2] = {{5, 85}, {1e8, 1e10}, {2e3, 5e3}, {5e2, 5e3}};
-constexpr const char* kBoundKeys[4] = {"", "Kp", "omega_c", "omega_b"};
-constexpr double kGolden = 0.6180339887498949;
+constexpr const char* kBoundKeys[4] = {"bounds.<parameter>", "bounds.Kp", "bounds.omega_c", "bounds.omega_b"};
+constexpr const char* kBoundNames[4] = {"", "Kp", "omega_c", "omega_b"};
+
+double NumberOr(const io::Json& v, double fallback) { return v.is_number() ? v.get<double>() : fallback; }
+
+// The engine's default of `key` for study type `type` (its settings schema).
+io::Json Default(const std::string& type, const std::string& key) {
+  const StudyType* t = FindStudyType(type);
+  const Setting* s = t ? t->settings.Find(key) : nullptr;
+  return s ? s->default_value : io::Json();
+}
+
+// The value of dotted `key` in `settings`, else the engine's default; `key` may hold "<parameter>".
+io::Json ValueOr(const io::Json& settings, const std::string& type, const std::string& key,
+                 const std::string& parameter) {
+  std::string resolved = key;
+  if (size_t at = resolved.find("<parameter>"); at != std::string::npos) resolved.replace(at, 11, parameter);
+  const io::Json* v = &settings;
+  size_t from = 0;
+  for (size_t dot = 0; v && dot != std::string::npos; from = dot + 1) {
+    dot = resolved.find('.', from);
+    const std::string part = resolved.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    v = v->is_object() && v->contains(part) ? &(*v)[part] : nullptr;
+  }
+  return v ? *v : Default(type, key);
+}
 
 void Heading(const char* text) {
   ImGui::Spacing();
@@ -29,20 +51,18 @@ void CsoPanel::Load(const StudySpec& spec) {
   base_ = spec.settings.is_object() ? spec.settings : io::Json::object();
   type_ = spec.type;
   const bool pareto = type_ == "pareto";
+  // pareto's parameter default depends on the model (Hy_percent for the block, m for lumped
+  // models); the bounds it reads are then the written ones.
   parameter_ = base_.value("parameter", std::string(pareto ? "Hy_percent" : "m"));
   for (int i = 0; i < 4; ++i) {
-    const std::string key = i == 0 ? parameter_ : kBoundKeys[i];
-    for (int j = 0; j < 2; ++j) bounds_[i][j] = (pareto ? kParetoBounds : kCsoBounds)[i][j];
-    if (base_.contains("bounds") && base_["bounds"].contains(key) && base_["bounds"][key].size() == 2)
-      for (int j = 0; j < 2; ++j) bounds_[i][j] = base_["bounds"][key][j].get<double>();
+    const io::Json b = ValueOr(base_, type_, kBoundKeys[i], parameter_);
+    for (int j = 0; j < 2; ++j) bounds_[i][j] = b.is_array() && b.size() == 2 ? b[j].get<double>() : 0.0;
   }
-  method_ = base_.value("method", std::string("nested")) == "integrated" ? 1 : 0;
-  const io::Json nested = base_.value("nested", io::Json::object());
-  lambda_ = std::abs(nested.value("lambda", 0.5) - kGolden) < 1e-6 ? 1 : 0;
-  alpha_ = pareto ? base_.value("contour_alpha", 0.4) : base_.value("alpha", 0.0);
-  starts_ = method_ == 0 ? nested.value("starts", 1)
-                         : base_.value("integrated", io::Json::object()).value("starts", 1);
-  const io::Json ord = base_.value("orderings", io::Json::array({"shape"}));
+  method_ = ValueOr(base_, type_, "method", parameter_) == "integrated" ? 1 : 0;
+  lambda_ = std::abs(NumberOr(ValueOr(base_, type_, "nested.lambda", parameter_), 0.5) - cso::kGoldenLambda) < 1e-6;
+  alpha_ = NumberOr(ValueOr(base_, type_, pareto ? "contour_alpha" : "alpha", parameter_), 0.0);
+  starts_ = (int)NumberOr(ValueOr(base_, type_, method_ == 0 ? "nested.starts" : "integrated.starts", parameter_), 1);
+  const io::Json ord = ValueOr(base_, type_, "orderings", parameter_);
   shape_ = frequency_ = false;
   for (const auto& o : ord) {
     shape_ |= o == "shape";
@@ -53,10 +73,10 @@ void CsoPanel::Load(const StudySpec& spec) {
 
 io::Json CsoPanel::Edited() const {
   io::Json s = base_;
-  for (int i = 0; i < 4; ++i) s["bounds"][i == 0 ? parameter_ : kBoundKeys[i]] = {bounds_[i][0], bounds_[i][1]};
+  for (int i = 0; i < 4; ++i) s["bounds"][i == 0 ? parameter_ : kBoundNames[i]] = {bounds_[i][0], bounds_[i][1]};
   if (type_ == "pareto") {
     s["method"] = method_ == 1 ? "integrated" : "nested";
-    s["nested"]["lambda"] = lambda_ == 1 ? kGolden : 0.5;
+    s["nested"]["lambda"] = lambda_ == 1 ? cso::kGoldenLambda : 0.5;
     s[method_ == 1 ? "integrated" : "nested"]["starts"] = starts_;
     s["contour_alpha"] = alpha_;
     io::Json ord = io::Json::array();
@@ -107,7 +127,7 @@ void CsoPanel::Draw(const StudySpec& spec, const StudyResult* r, bool running, c
     for (int i = 0; i < 4; ++i) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(i == 0 ? parameter_.c_str() : kBoundKeys[i]);
+      ImGui::TextUnformatted(i == 0 ? parameter_.c_str() : kBoundNames[i]);
       for (int j = 0; j < 2; ++j) {
         ImGui::TableNextColumn();
         ImGui::SetNextItemWidth(130);
