@@ -16,6 +16,9 @@
 #include "lti/interconnect.h"
 #include "lti/loop.h"
 #include "lti/tunable.h"
+#include "optim/bisection.h"
+#include "optim/frequency_exchange.h"
+#include "optim/line_search.h"
 #include "optim/multi_start.h"
 
 namespace ew::cso {
@@ -416,19 +419,13 @@ Nlp BuildNlp(const PlantFamily& family, const CsoOptions& o, const Layout& l,
   return nlp;
 }
 
-std::vector<double> LogGrid(double a, double b, int n) {
-  std::vector<double> w(n);
-  for (int i = 0; i < n; ++i) w[i] = a * std::pow(b / a, n > 1 ? i / (n - 1.0) : 0.0);
-  return w;
-}
-
-// Adds ω to the sorted set unless it is there already (relative 1e-9). Returns whether added.
-bool AddFrequency(std::vector<double>& set, double w) {
-  if (!(w > 0) || !std::isfinite(w)) return false;
-  for (double v : set)
-    if (std::abs(v - w) <= 1e-9 * w) return false;
-  set.insert(std::lower_bound(set.begin(), set.end(), w), w);
-  return true;
+// The exchange set of the sampled rows: ω > 0 (the exact H∞ norm is a supremum over all positive
+// frequencies, not only over the range of the initial grid); a peak within 1e-9·ω of a sampled
+// frequency is sampled already; converged when ‖Wp S‖∞ ≤ bound·(1 + hinf_tolerance).
+optim::ExchangeOptions ExchangeOptionsOf(const CsoOptions& o) {
+  return {.lower = std::numeric_limits<double>::denorm_min(), .upper = kInf,
+          .max_rounds = o.max_exchange_rounds, .relative_tolerance = o.hinf_tolerance,
+          .absolute_tolerance = 0.0, .merge_tolerance = 1e-9};
 }
 
 // Shared bookkeeping of one method run: backend, counters, progress with cumulative counts.
@@ -468,14 +465,17 @@ struct Exchange {
   Exact exact;
 };
 
-// Solves the NLP on a growing frequency set until the exact ‖Wp S‖∞ of the iterate is within
-// hinf_tolerance of the sampled bound (1 for the integrated problem, √t for the inner problem).
-// Each round adds the exact peak frequency and the other local maxima of |Wp S| above the bound.
-// An iterate that is unstable after an iteration limit is solved again from there (the
-// spectral-abscissa constraint pulls it back); a converged unstable iterate ends the exchange.
+// Solves the NLP on a growing frequency set (optim::SolveByFrequencyExchange) until the exact
+// ‖Wp S‖∞ of the iterate is within hinf_tolerance of the sampled bound (1 for the integrated
+// problem, √t for the inner problem). Each round adds the exact peak frequency and the other local
+// maxima of |Wp S| above the bound. An iterate that is unstable after an iteration limit is solved
+// again from there (the spectral-abscissa constraint pulls it back); a converged unstable iterate
+// ends the exchange.
 Exchange SolveWithExchange(Runner& run, const Layout& l, const DesignPoint& start,
                            std::vector<double>& omega) {
+  using Round = optim::ExchangeRound;
   const CsoOptions& o = run.o;
+  const optim::ExchangeOptions eo = ExchangeOptionsOf(o);
   Exchange ex;
   DesignPoint d = start;
   double t = 0.0;
@@ -486,98 +486,112 @@ Exchange SolveWithExchange(Runner& run, const Layout& l, const DesignPoint& star
     t = 1.1 * f.maxCoeff() + 1e-3;
   }
   // Seed the set with the exact peak of the start (when the start loop is stable).
-  if (const Exact e0 = ExactNorm(run.family, start, o.A, o.M); e0.stable) AddFrequency(omega, e0.peak);
+  if (const Exact e0 = ExactNorm(run.family, start, o.A, o.M); e0.stable) optim::AddFrequency(omega, e0.peak, eo);
   double previous = kInf;
   int unstable_restarts = 0;
-  for (int round = 0; round < o.max_exchange_rounds; ++round) {
-    Nlp nlp = BuildNlp(run.family, o, l, d, omega);
-    const optim::Result r = run.solver->Solve(nlp.problem, Encode(l, d, t), run.SolveOpts());
-    run.out.iterations += r.iterations;
-    run.out.evaluations += r.function_evaluations;
-    run.out.nlp_solves += 1;
-    run.out.exchange_rounds += 1;
-    if (r.status == optim::SolveStatus::kCancelled || run.cancelled) {
-      ex.status = CsoStatus::kCancelled;
-      ex.message = "cancelled";
-      return ex;
-    }
-    if (r.status == optim::SolveStatus::kInvalidInput || r.x.size() != l.n || !r.x.allFinite()) {
-      ex.status = CsoStatus::kSolverError;
-      ex.message = r.solver + ": " + optim::ToString(r.status) + " (" + r.backend_message + ")";
-      return ex;
-    }
-    d = Decode(l, r.x, d);
-    if (l.inner) t = r.x[l.ilast];
-    const double bound = l.inner ? std::sqrt(std::max(t, 0.0)) : 1.0;
-    ex.x = d;
-    ex.t = t;
-    ex.exact = ExactNorm(run.family, d, o.A, o.M, bound);
-    if (!ex.exact.evaluated) {
-      ex.status = CsoStatus::kSolverError;
-      ex.message = "the plant could not be evaluated at " + run.family.parameter + " = " + Num(d.p);
-      return ex;
-    }
-    if (ex.exact.stable) unstable_restarts = 0;
-    const std::string what = r.solver + ": " + optim::ToString(r.status);
-    if (!ex.exact.stable) {
-      // Restart from an unstable iterate after an iteration limit, a few times in a row.
-      if (r.status == optim::SolveStatus::kIterationLimit && ++unstable_restarts <= 3) continue;
-      ex.status = CsoStatus::kInfeasible;
-      ex.message = what + "; the closed loop of the solution is unstable";
-      return ex;
-    }
-    // Converged when the exact norm meets the sampled bound and a solve restarted from the
-    // previous solution no longer moves the objective (local backends such as SLSQP can stop
-    // early on the kinks of the pole-attached rows; a restart from there continues).
-    const double objective = l.inner ? t : Objective(run.family, o, d);
-    const bool settled = std::abs(objective - previous) <= 1e-7 * std::abs(objective);
-    previous = objective;
-    if (ex.exact.norm <= bound * (1.0 + o.hinf_tolerance) && settled) {
-      ex.status = r.status == optim::SolveStatus::kSolved ? CsoStatus::kOk
-                  : r.status == optim::SolveStatus::kIterationLimit ? CsoStatus::kNotConverged
-                  : r.status == optim::SolveStatus::kInfeasible     ? CsoStatus::kInfeasible
-                                                                     : CsoStatus::kSolverError;
-      ex.message = what + " after " + std::to_string(round + 1) + " exchange round(s), " +
+  optim::SolveStatus solved = optim::SolveStatus::kSolverError;  // of the last checked round
+  std::string what;                                                // "backend: status" of it
+  const optim::ExchangeResult xr =
+      optim::SolveByFrequencyExchange(omega, eo, [&](const std::vector<double>& set, int) {
+        Nlp nlp = BuildNlp(run.family, o, l, d, set);
+        const optim::Result r = run.solver->Solve(nlp.problem, Encode(l, d, t), run.SolveOpts());
+        run.out.iterations += r.iterations;
+        run.out.evaluations += r.function_evaluations;
+        run.out.nlp_solves += 1;
+        run.out.exchange_rounds += 1;
+        if (r.status == optim::SolveStatus::kCancelled || run.cancelled) {
+          ex.status = CsoStatus::kCancelled;
+          ex.message = "cancelled";
+          return Round::Stop();
+        }
+        if (r.status == optim::SolveStatus::kInvalidInput || r.x.size() != l.n || !r.x.allFinite()) {
+          ex.status = CsoStatus::kSolverError;
+          ex.message = r.solver + ": " + optim::ToString(r.status) + " (" + r.backend_message + ")";
+          return Round::Stop();
+        }
+        d = Decode(l, r.x, d);
+        if (l.inner) t = r.x[l.ilast];
+        const double bound = l.inner ? std::sqrt(std::max(t, 0.0)) : 1.0;
+        ex.x = d;
+        ex.t = t;
+        ex.exact = ExactNorm(run.family, d, o.A, o.M, bound);
+        if (!ex.exact.evaluated) {
+          ex.status = CsoStatus::kSolverError;
+          ex.message = "the plant could not be evaluated at " + run.family.parameter + " = " + Num(d.p);
+          return Round::Stop();
+        }
+        if (ex.exact.stable) unstable_restarts = 0;
+        what = r.solver + ": " + optim::ToString(r.status);
+        if (!ex.exact.stable) {
+          // Restart from an unstable iterate after an iteration limit, a few times in a row.
+          if (r.status == optim::SolveStatus::kIterationLimit && ++unstable_restarts <= 3)
+            return Round::Retry();
+          ex.status = CsoStatus::kInfeasible;
+          ex.message = what + "; the closed loop of the solution is unstable";
+          return Round::Stop();
+        }
+        // Converged when the exact norm meets the sampled bound and a solve restarted from the
+        // previous solution no longer moves the objective (local backends such as SLSQP can stop
+        // early on the kinks of the pole-attached rows; a restart from there continues).
+        const double objective = l.inner ? t : Objective(run.family, o, d);
+        const bool settled = std::abs(objective - previous) <= 1e-7 * std::abs(objective);
+        previous = objective;
+        solved = r.status;
+        Round round;
+        round.worst_value = ex.exact.norm;
+        round.bound = bound;
+        round.worst_frequency = ex.exact.peak;
+        round.other_maxima = ex.exact.maxima;
+        round.settled = settled;
+        round.at_iteration_limit = r.status == optim::SolveStatus::kIterationLimit;
+        return round;
+      });
+  switch (xr.status) {
+    case optim::ExchangeStatus::kStopped:  // ex says why
+      break;
+    case optim::ExchangeStatus::kConverged:
+      ex.status = solved == optim::SolveStatus::kSolved           ? CsoStatus::kOk
+                  : solved == optim::SolveStatus::kIterationLimit ? CsoStatus::kNotConverged
+                  : solved == optim::SolveStatus::kInfeasible     ? CsoStatus::kInfeasible
+                                                                   : CsoStatus::kSolverError;
+      ex.message = what + " after " + std::to_string(xr.rounds) + " exchange round(s), " +
                    std::to_string(omega.size()) + " frequencies";
-      return ex;
-    }
-    bool added = AddFrequency(omega, ex.exact.peak);
-    for (double w : ex.exact.maxima) added |= AddFrequency(omega, w);
-    if (!added && settled && r.status != optim::SolveStatus::kIterationLimit) {
+      break;
+    case optim::ExchangeStatus::kStalled:
       ex.status = CsoStatus::kNotConverged;
       ex.message = what + "; the exact H-infinity peak at " + Num(ex.exact.peak) +
                    " rad/s is sampled already but exceeds the bound";
-      return ex;
-    }
+      break;
+    case optim::ExchangeStatus::kMaxRounds:
+      ex.status = CsoStatus::kNotConverged;
+      ex.message = "frequency exchange did not converge in " + std::to_string(o.max_exchange_rounds) +
+                   " rounds (max_exchange_rounds); ||Wp S||inf = " + Num(ex.exact.norm);
+      break;
+    case optim::ExchangeStatus::kInvalidInput:  // not after CsoOptions::Validate; never hidden
+      ex.status = CsoStatus::kSolverError;
+      ex.message = "frequency exchange: " + xr.message;
+      break;
   }
-  ex.status = CsoStatus::kNotConverged;
-  ex.message = "frequency exchange did not converge in " + std::to_string(o.max_exchange_rounds) +
-               " rounds (max_exchange_rounds); ||Wp S||inf = " + Num(ex.exact.norm);
   return ex;
 }
 
 // ‖Wp S‖∞ grows monotonically with ωb at fixed G and C (|Wp(jω)|² increases with ωb for A < M),
-// so the largest exactly feasible ωb below a slightly infeasible one is found by bisection.
+// so the largest exactly feasible ωb below a slightly infeasible one is found by bisection
+// (optim::FindMonotoneBound): steps of 0.1 % down from the optimum to bracket it, then bisection
+// to 1e-13 relative.
 bool RestoreFeasibility(const PlantFamily& family, const CsoOptions& o, DesignPoint& d,
                         const Exact& exact) {
   if (exact.feasible()) return true;
   if (!exact.evaluated || !exact.stable) return false;
-  double hi = d.omega_b, lo = d.omega_b;
+  const optim::MonotoneBoundOptions bo{.limit = o.omega_b.lower, .factor = 0.999, .max_bracket_steps = 60,
+                                       .relative_tolerance = 1e-13, .max_bisections = 60};
   DesignPoint t = d;
-  bool found = false;
-  for (int k = 0; k < 60 && !found; ++k) {
-    hi = lo;
-    lo = std::max(o.omega_b.lower, lo * 0.999);
-    t.omega_b = lo;
-    found = ExactNorm(family, t, o.A, o.M).feasible();
-    if (!found && lo == o.omega_b.lower) return false;
-  }
-  if (!found) return false;
-  for (int k = 0; k < 60 && hi - lo > 1e-13 * hi; ++k) {
-    t.omega_b = 0.5 * (lo + hi);
-    (ExactNorm(family, t, o.A, o.M).feasible() ? lo : hi) = t.omega_b;
-  }
-  d.omega_b = lo;
+  const optim::BisectionResult b = optim::FindMonotoneBound(d.omega_b, bo, [&](double wb) {
+    t.omega_b = wb;
+    return ExactNorm(family, t, o.A, o.M).feasible();
+  });
+  if (!b.found()) return false;
+  d.omega_b = b.value;
   return true;
 }
 
@@ -760,7 +774,7 @@ CsoResult OptimizeIntegrated(const PlantFamily& family, const CsoOptions& o) {
   if (!Prepare(family, o, out)) return out;
   const Layout l = MakeLayout(o.optimize_p, false);
   const DesignPoint start = Clamp(o, o.start);
-  std::vector<double> omega = LogGrid(o.w_min, o.w_max, o.initial_frequencies);
+  std::vector<double> omega = optim::LogGrid(o.w_min, o.w_max, o.initial_frequencies);
   Nlp proto = BuildNlp(family, o, l, start, omega);
   std::string why;
   Runner run{family, o, PickSolver(o, proto.problem, &why), out};
@@ -824,7 +838,7 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
   if (!Prepare(family, o, out)) return out;
   const Layout l = MakeLayout(o.optimize_p, true);
   DesignPoint design = Clamp(o, o.start);
-  std::vector<double> omega = LogGrid(o.w_min, o.w_max, o.initial_frequencies);
+  std::vector<double> omega = optim::LogGrid(o.w_min, o.w_max, o.initial_frequencies);
   std::string why;
   Runner run{family, o, PickSolver(o, BuildNlp(family, o, l, design, omega).problem, &why), out};
   if (!run.solver) {
@@ -837,105 +851,102 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
 
-  // Figure 5-4.
-  double wb = design.omega_b, s = o.step0, step_used = kInf;
+  // Figure 5-4: the line search on ωb (optim::FeasibilityLineSearch); a new ωb is feasible when
+  // the inner problem min ‖Wp S‖∞ over p, x_c has an exactly feasible solution.
+  // Above the bounds of ωb: treated as infeasible, nothing to solve.
+  const optim::LineSearchOptions lo{.step0 = o.step0, .lambda = o.lambda, .delta = o.delta,
+                                    .max_iterations = o.max_line_iterations,
+                                    .upper = o.omega_b.upper, .reuse_tolerance = 1e-12};
   bool have = false;
-  double wb_feasible = 0.0;
-  std::vector<std::pair<double, bool>> examined;  // ωb(k) and its outcome
-  for (int k = 0; k < o.max_line_iterations; ++k) {
-    LineStep step;
-    step.k = k;
-    step.omega_b = wb;
-    step.step = s;
-    bool feasible = false;
-    bool known = false;
-    for (const auto& [w, f] : examined)
-      if (std::abs(w - wb) <= 1e-12 * wb) {
-        known = true;
-        feasible = f;
-      }
-    if (wb > o.omega_b.upper) {
-      known = true;  // outside the bounds: treated as infeasible, nothing to solve
-      feasible = false;
+  LineStep inner;             // the inner solve of the current step (norm, iterations)
+  std::string start_failure;  // the inner solve's message when the start ωb is infeasible
+  int stopped_at = 0;         // k of a cancel
+  const auto solve_inner = [&](int k, double wb) {
+    inner = LineStep{};
+    DesignPoint x0 = design;
+    x0.omega_b = wb;
+    const int it0 = out.iterations;
+    Exchange ex = SolveWithExchange(run, l, x0, omega);
+    // The inner problem is not convex in x_c: when the start design is infeasible at the
+    // start bandwidth (e.g. it does not stabilize this structure), try the seeded starts
+    // (log-uniform in the bounds of Kp, ωc; hinfstruct's random starts) and keep the first
+    // feasible one, or the lowest norm. Later steps warm-start from the last feasible design.
+    for (int j = 1; j < o.starts && !have && ex.status != CsoStatus::kCancelled && !ex.exact.feasible(); ++j) {
+      DesignPoint xs = x0;
+      if (l.has_p) xs.p = o.p.lower + (o.p.upper - o.p.lower) * uniform(rng);
+      xs.kp = o.kp.lower * std::pow(o.kp.upper / o.kp.lower, uniform(rng));
+      xs.omega_c = o.omega_c.lower * std::pow(o.omega_c.upper / o.omega_c.lower, uniform(rng));
+      Exchange e = SolveWithExchange(run, l, xs, omega);
+      const auto norm = [](const Exchange& z) {
+        return z.exact.evaluated && z.exact.stable ? z.exact.norm : kInf;
+      };
+      if (e.status == CsoStatus::kCancelled || e.exact.feasible() || norm(e) < norm(ex)) ex = e;
     }
-    step.reused = known;
-    if (!known) {
-      DesignPoint x0 = design;
-      x0.omega_b = wb;
-      const int it0 = out.iterations;
-      Exchange ex = SolveWithExchange(run, l, x0, omega);
-      // The inner problem is not convex in x_c: when the start design is infeasible at the
-      // start bandwidth (e.g. it does not stabilize this structure), try the seeded starts
-      // (log-uniform in the bounds of Kp, ωc; hinfstruct's random starts) and keep the first
-      // feasible one, or the lowest norm. Later steps warm-start from the last feasible design.
-      for (int j = 1; j < o.starts && !have && ex.status != CsoStatus::kCancelled && !ex.exact.feasible(); ++j) {
-        DesignPoint xs = x0;
-        if (l.has_p) xs.p = o.p.lower + (o.p.upper - o.p.lower) * uniform(rng);
-        xs.kp = o.kp.lower * std::pow(o.kp.upper / o.kp.lower, uniform(rng));
-        xs.omega_c = o.omega_c.lower * std::pow(o.omega_c.upper / o.omega_c.lower, uniform(rng));
-        Exchange e = SolveWithExchange(run, l, xs, omega);
-        const auto norm = [](const Exchange& z) {
-          return z.exact.evaluated && z.exact.stable ? z.exact.norm : kInf;
-        };
-        if (e.status == CsoStatus::kCancelled || e.exact.feasible() || norm(e) < norm(ex)) ex = e;
-      }
-      step.inner_iterations = out.iterations - it0;
-      if (ex.status == CsoStatus::kCancelled) {
-        out.status = CsoStatus::kCancelled;
-        out.message = "cancelled at line-search step " + std::to_string(k);
-        out.line_iterations = k;
-        Finish(family, o, out, t0);
-        return out;
-      }
-      step.hinf_norm = ex.exact.evaluated && ex.exact.stable ? ex.exact.norm : kInf;
-      // The exact re-check decides: a stable design with ‖Wp S‖∞ ≤ 1 makes this ωb feasible
-      // however the NLP ended (SLSQP can report "infeasible" on the kinks of the pole rows
-      // from a point whose exact norm is well below 1).
-      feasible = ex.exact.feasible();
-      examined.emplace_back(wb, feasible);
-      if (feasible) {
-        design = ex.x;
-        out.x = ex.x;
-        out.message = ex.message;
-        have = true;
-        wb_feasible = wb;
-      } else if (!have) {
-        out.history.push_back(step);
-        out.line_iterations = k + 1;
-        out.status = CsoStatus::kInfeasible;
-        out.message = "the start bandwidth start.omega_b = " + Num(wb) + " is infeasible: " +
-                      (std::isfinite(step.hinf_norm) ? "min ||Wp S||inf = " + Num(step.hinf_norm)
-                                                     : std::string("no stabilizing design found")) +
-                      " (" + ex.message + ")";
-        Finish(family, o, out, t0);
-        return out;
-      }
+    inner.inner_iterations = out.iterations - it0;
+    if (ex.status == CsoStatus::kCancelled) {
+      stopped_at = k;
+      return optim::LineVerdict::kStop;
     }
-    step.feasible = feasible;
+    inner.hinf_norm = ex.exact.evaluated && ex.exact.stable ? ex.exact.norm : kInf;
+    // The exact re-check decides: a stable design with ‖Wp S‖∞ ≤ 1 makes this ωb feasible
+    // however the NLP ended (SLSQP can report "infeasible" on the kinks of the pole rows
+    // from a point whose exact norm is well below 1).
+    if (!ex.exact.feasible()) {
+      if (!have) start_failure = std::move(ex.message);
+      return optim::LineVerdict::kInfeasible;
+    }
+    design = ex.x;
+    out.x = ex.x;
+    out.message = ex.message;
+    have = true;
+    return optim::LineVerdict::kFeasible;
+  };
+  const auto record = [&](const optim::LinePoint& pt) {
+    LineStep step = pt.reused ? LineStep{} : inner;
+    step.k = pt.k;
+    step.omega_b = pt.x;
+    step.step = pt.step;
+    step.feasible = pt.feasible;
+    step.reused = pt.reused;
     out.history.push_back(step);
-    out.line_iterations = k + 1;
+    out.line_iterations = pt.k + 1;
     if (o.progress) {
       optim::Progress pr;
       pr.iteration = out.iterations;
-      pr.cost = o.omega_b.upper / wb;
+      pr.cost = o.omega_b.upper / pt.x;
       pr.infeasibility = std::max(0.0, step.hinf_norm - 1.0);
       if (!o.progress(pr)) {
-        out.status = CsoStatus::kCancelled;
-        out.message = "cancelled at line-search step " + std::to_string(k);
-        Finish(family, o, out, t0);
-        return out;
+        stopped_at = pt.k;
+        return false;
       }
     }
-    // Figure 5-4 stops once the change in ωb that led here was below δ (with λ = 0.5 this
-    // examines 4.203125 after s = 0.078: Table 5-1's 4.2031).
-    if (step_used < o.delta) break;
-    if (feasible) {
-      wb = wb + s;
-    } else {
-      s *= o.lambda;
-      wb = wb_feasible + s;
-    }
-    step_used = s;
+    return true;
+  };
+  const optim::LineSearchResult ls = optim::FeasibilityLineSearch(design.omega_b, lo, solve_inner, record);
+  out.line_iterations = ls.iterations;
+  if (ls.status == optim::LineSearchStatus::kStopped) {
+    out.status = CsoStatus::kCancelled;
+    out.message = "cancelled at line-search step " + std::to_string(stopped_at);
+    Finish(family, o, out, t0);
+    return out;
+  }
+  if (ls.status == optim::LineSearchStatus::kInfeasibleStart) {
+    inner.omega_b = design.omega_b;
+    inner.step = o.step0;
+    out.history.push_back(inner);
+    out.status = CsoStatus::kInfeasible;
+    out.message = "the start bandwidth start.omega_b = " + Num(design.omega_b) + " is infeasible: " +
+                  (std::isfinite(inner.hinf_norm) ? "min ||Wp S||inf = " + Num(inner.hinf_norm)
+                                                  : std::string("no stabilizing design found")) +
+                  " (" + start_failure + ")";
+    Finish(family, o, out, t0);
+    return out;
+  }
+  if (ls.status == optim::LineSearchStatus::kInvalidInput) {  // not after CsoOptions::Validate
+    out.status = CsoStatus::kInvalidInput;
+    out.message = ls.message;
+    Finish(family, o, out, t0);
+    return out;
   }
   out.status = CsoStatus::kOk;
   out.check = CheckDesign(family, out.x, o.A, o.M);
@@ -943,10 +954,10 @@ CsoResult OptimizeNested(const PlantFamily& family, const CsoOptions& o) {
     out.status = CsoStatus::kSolverError;
     out.message = "the re-check of the optimum failed: ||Wp S||inf = " + Num(out.check.hinf_norm);
   }
-  if (out.line_iterations >= o.max_line_iterations && step_used >= o.delta) {
+  if (ls.status == optim::LineSearchStatus::kIterationLimit) {
     out.status = CsoStatus::kNotConverged;
     out.message = "line search stopped at max_line_iterations = " +
-                  std::to_string(o.max_line_iterations) + " with step " + Num(s);
+                  std::to_string(o.max_line_iterations) + " with step " + Num(ls.step);
   }
   out.frequencies = omega;
   Finish(family, o, out, t0);
