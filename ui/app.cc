@@ -17,58 +17,6 @@ namespace ew::ui {
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------------------------
-// StudyJob
-
-StudyJob::StudyJob(io::Project project, StudySpec spec)
-    : project_(std::move(project)), spec_(std::move(spec)) {
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-  Run();  // a WASM build without shared memory has no threads: the study runs inside the frame
-#else
-  thread_ = std::thread([this] { Run(); });  // in the browser: a pthread on a web worker
-#endif
-}
-
-StudyJob::~StudyJob() {
-  cancel_.store(true);
-  if (thread_.joinable()) thread_.join();
-}
-
-void StudyJob::Run() {
-  RunControl control;
-  control.cancel = &cancel_;
-  control.progress = [this](double f, const std::string& what) {
-    progress_.store(f);
-    std::lock_guard<std::mutex> lock(mutex_);
-    stage_ = what;
-  };
-  control.iteration = [this](int it, double cost, double infeas) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    it_.push_back(it);
-    cost_.push_back(cost);
-    infeas_.push_back(std::max(infeas, 1e-16));
-  };
-  result_ = RunStudy(project_, spec_, control);
-  done_.store(true);
-}
-
-std::string StudyJob::Stage() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return stage_;
-}
-
-void StudyJob::CopyIterations(std::vector<double>& it, std::vector<double>& cost, std::vector<double>& infeas) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  it = it_;
-  cost = cost_;
-  infeas = infeas_;
-}
-
-StudyResult StudyJob::TakeResult() {
-  if (thread_.joinable()) thread_.join();
-  return std::move(result_);
-}
-
-// ---------------------------------------------------------------------------------------------
 // App
 
 App::App(Options options) : options_(std::move(options)) {
@@ -77,7 +25,7 @@ App::App(Options options) : options_(std::move(options)) {
   for (auto& view : MakeStudyViews()) views_.push_back({std::move(view), false});
 }
 
-App::~App() = default;
+App::~App() { Teardown(); }
 
 void App::Setup() {
   ImGui::StyleColorsLight();
@@ -123,8 +71,10 @@ bool App::SetUiScale(float scale) {
 }
 
 void App::Teardown() {
+  for (auto& run : jobs_) retired_.Add(std::move(run.job));  // cancels
   jobs_.clear();
-  abandoned_.clear();
+  mode_shapes_.Stop();
+  retired_.JoinAll();
 }
 
 void App::Log(LogLevel level, const std::string& text) {
@@ -235,8 +185,7 @@ void App::StudyPanelWindow(ViewSlot& slot) {
     ImGui::End();
     return;
   }
-  bool running = false;
-  for (const auto& j : jobs_) running |= j->study_name() == spec->name;
+  const bool running = FindJob(spec->name) != nullptr;
   const std::string name = spec->name;
   StudyViewHooks hooks;
   hooks.apply = [this, name](const io::Json& s) { return ApplyStudySettings(name, s); };
@@ -289,41 +238,58 @@ void App::StartSpec(const StudySpec& spec) {
     results_[spec.name] = RunStudy(*project_, spec, {});
     return;
   }
-  for (const auto& j : jobs_)
-    if (j->study_name() == spec.name) return;  // already running
-  jobs_.push_back(std::make_unique<StudyJob>(*project_, spec));
+  if (FindJob(spec.name)) return;  // already running
+  // The job owns copies of what it reads (the copy shares the model's analysis cache).
+  auto work = [project = *project_, spec](JobControl& control) { return RunStudy(project, spec, control.Study()); };
+  jobs_.push_back({spec.name, spec.type, std::make_unique<Job>(std::move(work))});
+}
+
+App::StudyRun* App::FindJob(const std::string& study) {
+  for (auto& run : jobs_)
+    if (run.name == study) return &run;
+  return nullptr;
 }
 
 std::vector<std::tuple<std::string, double, std::string>> App::RunningJobs() const {
   std::vector<std::tuple<std::string, double, std::string>> out;
-  for (const auto& j : jobs_) out.emplace_back(j->study_name(), j->Progress(), j->Stage());
+  for (const auto& run : jobs_) out.emplace_back(run.name, run.job->Progress(), run.job->Stage());
   return out;
 }
 
 void App::AbandonJobs() {
-  // Joining a running study here would block the frame (in the browser: the page) until the study
-  // reaches its next cancellation point; cancelled jobs are dropped by PollJobs once they stop.
-  for (auto& j : jobs_) {
-    j->Cancel();
-    abandoned_.push_back(std::move(j));
-  }
+  for (auto& run : jobs_) retired_.Add(std::move(run.job));
   jobs_.clear();
 }
 
+namespace {
+
+// The solver panel's copy of a job's iterations; infeasibility is drawn on a log axis.
+IterationSeries PlottedHistory(const Job& job) {
+  IterationSeries s = job.History();
+  for (double& v : s.infeasibility) v = std::max(v, 1e-16);
+  return s;
+}
+
+}  // namespace
+
 void App::PollJobs() {
-  std::erase_if(abandoned_, [](const std::unique_ptr<StudyJob>& j) { return j->Done(); });
+  retired_.Poll();
   for (size_t i = 0; i < jobs_.size();) {
-    if (!jobs_[i]->Done()) { ++i; continue; }
-    StudyResult r = jobs_[i]->TakeResult();
-    std::string name = jobs_[i]->study_name();
+    Job& job = *jobs_[i].job;
+    if (!job.Done()) { ++i; continue; }
+    const std::string name = jobs_[i].name;
+    StudyResult r;
+    if (StudyResult* done = job.Result<StudyResult>()) {
+      r = std::move(*done);
+    } else {  // RunStudy does not throw; a job that could not start has no result
+      r.study_name = name;
+      r.study_type = jobs_[i].type;
+      r.status = StudyStatus::kError;
+      r.message = job.Error();
+    }
     {
-      SolverHistory h;
-      jobs_[i]->CopyIterations(h.it, h.cost, h.infeas);
-      if (!h.it.empty()) {
-        h.study = name;
-        h.status = ToString(r.status);
-        last_solve_ = std::move(h);
-      }
+      SolverHistory h{name, ToString(r.status), PlottedHistory(job)};
+      if (!h.series.empty()) last_solve_ = std::move(h);
     }
     jobs_.erase(jobs_.begin() + i);
     for (const auto& line : r.log) Log(LogLevel::kInfo, name + ": " + line);
@@ -481,7 +447,7 @@ std::vector<std::string> App::OpenWindows() const {
   for (const auto& [title, shown] : WindowsOf(*this)) {
     if (!*shown) continue;
     // The solver panel shows only while something runs or a solver history exists.
-    if (shown == &show_solver_ && jobs_.empty() && last_solve_.it.empty()) continue;
+    if (shown == &show_solver_ && jobs_.empty() && last_solve_.series.empty()) continue;
     open.push_back(title);
   }
   return open;
@@ -584,9 +550,8 @@ void App::ProjectPanel() {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(s.type.c_str());
       ImGui::TableNextColumn();
-      StudyJob* running = nullptr;
-      for (auto& j : jobs_)
-        if (j->study_name() == s.name) running = j.get();
+      StudyRun* run = FindJob(s.name);
+      Job* running = run ? run->job.get() : nullptr;
       const StudyResult* r = ResultOf(s.name);
       if (running) ImGui::ProgressBar((float)running->Progress(), ImVec2(-1, 0));
       else if (r) ImGui::TextColored(r->status == StudyStatus::kOk ? ImVec4(0.1f, 0.5f, 0.1f, 1) : ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", ToString(r->status));
@@ -649,11 +614,7 @@ void App::BodeView() {
     return;
   }
   BodeWindow::Host host;
-  host.running = [this](const std::string& job) {
-    for (const auto& j : jobs_)
-      if (j->study_name() == job) return true;
-    return false;
-  };
+  host.running = [this](const std::string& job) { return FindJob(job) != nullptr; };
   host.result = [this](const std::string& job) { return ResultOf(job); };
   host.start = [this](const StudySpec& spec) {
     StartSpec(spec);
@@ -739,7 +700,7 @@ void App::ResultsView() {
 // Live view of running studies: progress, stage, solver iterations (cost and infeasibility) and
 // cancel. Shown only while something runs or a solver history exists.
 void App::SolverPanel() {
-  if (jobs_.empty() && last_solve_.it.empty()) return;
+  if (jobs_.empty() && last_solve_.series.empty()) return;
   // First shown in the lower right, over the plots, so that the project panel's study table
   // (with its own Run/Cancel buttons) stays visible.
   const ImVec2 size(460 * options_.ui_scale, 380 * options_.ui_scale);
@@ -750,32 +711,33 @@ void App::SolverPanel() {
   ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Solver progress", &show_solver_)) { ImGui::End(); return; }
   SolverHistory live;
-  for (const auto& j : jobs_) {
-    ImGui::PushID(j->study_name().c_str());
-    ImGui::Text("%s (%s)", j->study_name().c_str(), j->study_type().c_str());
+  for (const auto& run : jobs_) {
+    ImGui::PushID(run.name.c_str());
+    ImGui::Text("%s (%s)", run.name.c_str(), run.type.c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("Cancel")) {
-      j->Cancel();
-      Log(LogLevel::kWarning, "cancel requested for " + j->study_name());
+      run.job->Cancel();
+      Log(LogLevel::kWarning, "cancel requested for " + run.name);
     }
-    Mark("Solver progress>" + j->study_name() + ">Cancel");
-    ImGui::ProgressBar((float)j->Progress(), ImVec2(-1, 0), j->Stage().c_str());
-    if (live.it.empty()) {
-      j->CopyIterations(live.it, live.cost, live.infeas);
-      live.study = j->study_name();
-      live.status = "running";
-    }
+    Mark("Solver progress>" + run.name + ">Cancel");
+    ImGui::ProgressBar((float)run.job->Progress(), ImVec2(-1, 0), run.job->Stage().c_str());
+    if (live.series.empty()) live = {run.name, "running", PlottedHistory(*run.job)};
     ImGui::PopID();
   }
-  const SolverHistory& h = live.it.empty() ? last_solve_ : live;
-  if (!h.it.empty()) {
+  const SolverHistory& h = live.series.empty() ? last_solve_ : live;
+  if (!h.series.empty()) {
+    const IterationSeries& p = h.series;
     ImGui::Text("%s: %s, %zu iterations, cost %.10g, infeasibility %.3g", h.study.c_str(), h.status.c_str(),
-                h.it.size(), h.cost.back(), h.infeas.back());
+                p.total(), p.cost.back(), p.infeasibility.back());
+    if (p.dropped > 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(the last %zu plotted)", p.size());
+    }
     float ph = std::max(80.0f, (ImGui::GetContentRegionAvail().y - ImGui::GetStyle().ItemSpacing.y) * 0.5f);
     if (plot::BeginPlot("##solver_cost", ImVec2(-1, ph))) {
       plot::SetupAxis(plot::Axis::kY, "cost");
       plot::SetupFit();
-      plot::PlotLine("cost", h.it.data(), h.cost.data(), (int)h.it.size());
+      plot::PlotLine("cost", p.iteration.data(), p.cost.data(), (int)p.size());
       plot::EndPlot();
     }
     if (plot::BeginPlot("##solver_infeas", ImVec2(-1, ph))) {
@@ -784,7 +746,7 @@ void App::SolverPanel() {
       plot::SetupFit();
       plot::ItemSpec spec;
       spec.color = 3;
-      plot::PlotLine("infeasibility", h.it.data(), h.infeas.data(), (int)h.it.size(), spec);
+      plot::PlotLine("infeasibility", p.iteration.data(), p.infeasibility.data(), (int)p.size(), spec);
       plot::EndPlot();
     }
   }

@@ -5,18 +5,16 @@
 
 #include <imgui.h>
 
-#include <atomic>
 #include <deque>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
 #include "figure_view.h"
+#include "job.h"
 #include "mode_shape_view.h"
 #include "structure_editor.h"
 #include "io/project.h"
@@ -31,35 +29,6 @@ struct LogEntry {
   LogLevel level;
   std::string time;
   std::string text;
-};
-
-/// A study running off the UI thread: a std::thread natively and, in the browser, a pthread on a
-/// web worker (the WASM build has shared memory). Progress and cancel are shared atomics.
-class StudyJob {
- public:
-  StudyJob(io::Project project, StudySpec spec);
-  ~StudyJob();
-  bool Done() const { return done_.load(); }
-  double Progress() const { return progress_.load(); }
-  void Cancel() { cancel_.store(true); }
-  StudyResult TakeResult();
-  const std::string& study_name() const { return spec_.name; }
-  const std::string& study_type() const { return spec_.type; }
-  std::string Stage() const;
-  /// Solver iterations so far (iteration, cost, infeasibility), copied under the job's lock.
-  void CopyIterations(std::vector<double>& it, std::vector<double>& cost, std::vector<double>& infeas) const;
-
- private:
-  void Run();
-  io::Project project_;
-  StudySpec spec_;
-  std::atomic<bool> done_{false}, cancel_{false};
-  std::atomic<double> progress_{0.0};
-  mutable std::mutex mutex_;  // guards stage_ and the iteration history
-  std::string stage_;
-  std::vector<double> it_, cost_, infeas_;
-  StudyResult result_;
-  std::thread thread_;
 };
 
 /// A request to copy a screen rectangle of the rendered frame into a PNG (File > Export figure).
@@ -84,6 +53,7 @@ class App {
   void Setup();
   /// Builds the whole UI for one frame (between ImGui::NewFrame and ImGui::Render).
   void Frame();
+  /// Cancels every job, then joins them all (also run by the destructor).
   void Teardown();
 
   /// The runner calls this after rendering a frame (GL context current, frame not yet swapped)
@@ -122,6 +92,8 @@ class App {
   std::vector<std::string> OpenWindows() const;
   /// Running studies (name, progress in [0, 1], stage) for the page and the browser tests.
   std::vector<std::tuple<std::string, double, std::string>> RunningJobs() const;
+  /// Whether a study runs (what the browser's drawing policy asks every frame; no copies).
+  bool HasRunningJobs() const { return !jobs_.empty(); }
 
   /// Headless screenshot mode: windows at fixed positions, no autosave.
   void SetFixedLayout(bool fixed) { fixed_layout_ = fixed; }
@@ -154,6 +126,8 @@ class App {
   void StartSpec(const StudySpec& spec);
   void PollJobs();
   void AbandonJobs();
+  struct StudyRun;
+  StudyRun* FindJob(const std::string& study);
   void SaveProject(bool save_as);
   void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
   void ProjectChanged();
@@ -170,8 +144,13 @@ class App {
   std::string editor_error_;
   std::map<std::string, StudyResult> results_;
   std::map<std::string, FigureViewState> figure_states_;
-  std::vector<std::unique_ptr<StudyJob>> jobs_;
-  std::vector<std::unique_ptr<StudyJob>> abandoned_;  // cancelled, dropped once they stop
+  // Studies running off the UI thread (ui/job.h), one job per study name.
+  struct StudyRun {
+    std::string name, type;
+    std::unique_ptr<Job> job;
+  };
+  std::vector<StudyRun> jobs_;
+  RetiredJobs retired_;  // cancelled when the project changed, dropped once they stop
   std::deque<LogEntry> log_;
   std::string selected_study_;
   std::optional<CaptureRequest> capture_;
@@ -182,7 +161,7 @@ class App {
   // The solver panel keeps the history of the last finished job.
   struct SolverHistory {
     std::string study, status;
-    std::vector<double> it, cost, infeas;
+    IterationSeries series;
   } last_solve_;
   bool fixed_layout_ = false;
   ModeShapeView mode_shapes_;  // ui/mode_shape_view.h

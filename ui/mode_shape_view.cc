@@ -19,7 +19,7 @@ bool IsLarge(const io::Project& p) {
 }  // namespace
 
 void ModeShapeView::Reset() {
-  task_.reset();
+  retired_.Add(std::move(job_));
   shapes_.reset();
   error_.clear();
   requested_ = false;
@@ -27,22 +27,32 @@ void ModeShapeView::Reset() {
   figure_state_ = FigureViewState();
 }
 
+void ModeShapeView::Stop() {
+  retired_.Add(std::move(job_));
+  retired_.JoinAll();
+}
+
 void ModeShapeView::Start(const io::Project& project, bool inline_now) {
   error_.clear();
   // The copy shares the model's analysis cache: a modal study that ran already makes this quick.
-  auto work = [p = project]() -> Result {
+  auto work = [p = project](JobControl&) -> Result {
     const io::StructuralAnalysis& a = p.model.Analysis();
     return std::make_shared<const ModeShapeSet>(ComputeModeShapes(*p.model.structure, a));
   };
-  if (inline_now) {
-    try {
-      shapes_ = work();
-    } catch (const std::exception& e) {
-      error_ = e.what();
-    }
-    return;
-  }
-  task_ = std::make_unique<BackgroundTask<Result>>(work);
+  Job::Options options;
+  options.run_inline = inline_now;
+  job_ = std::make_unique<Job>(std::move(work), options);
+  Collect();
+}
+
+// Takes the modes (or the reason there are none) from a job that has ended.
+void ModeShapeView::Collect() {
+  if (!job_ || !job_->Done()) return;
+  if (const Result* r = job_->Result<Result>())
+    shapes_ = *r;
+  else
+    error_ = job_->Error();
+  job_.reset();
 }
 
 void ModeShapeView::Controls() {
@@ -119,14 +129,9 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
     ImGui::End();
     return;
   }
-  if (task_ && task_->Done()) {
-    if (task_->Value())
-      shapes_ = *task_->Value();
-    else
-      error_ = task_->Error();
-    task_.reset();
-  }
-  if (!shapes_ && !task_ && error_.empty()) {
+  retired_.Poll();
+  Collect();
+  if (!shapes_ && !job_ && error_.empty()) {
     if (placement.fixed_layout) {
       Start(*project, true);
     } else if (IsLarge(*project) && !requested_) {
@@ -141,7 +146,7 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
       Start(*project, false);
     }
   }
-  if (task_) {
+  if (job_) {
     ImGui::TextDisabled("computing modes...");
     ImGui::End();
     return;

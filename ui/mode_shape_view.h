@@ -1,7 +1,7 @@
 // The mode-shape viewer: the modes of the open project's structure drawn side by side, animated
 // (deformation × sin(ω t) at a viewing rate), with a scale slider, the undeformed shape as an
 // outline, and the frequency in each panel's title (thesis A figure 6-5). The modes are computed
-// off the UI thread (BackgroundTask); the drawing is the engine's ModeShapesFigure.
+// off the UI thread (ui/job.h); the drawing is the engine's ModeShapesFigure.
 #pragma once
 
 #include <imgui.h>
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "background_task.h"
 #include "figure_view.h"
+#include "job.h"
 #include "io/project.h"
 #include "study/mode_shapes.h"
 
@@ -29,8 +29,11 @@ class ModeShapeView {
  public:
   /// Draws the window (`open` is its close button). `project` may be null.
   void Draw(const io::Project* project, bool* open, const ViewPlacement& placement);
-  /// The project changed: computed shapes are dropped and computed again when shown.
+  /// The project changed: computed shapes are dropped and computed again when shown (a
+  /// computation still running is abandoned: it stops on its own, the frame does not wait).
   void Reset();
+  /// Teardown: waits for every computation of the view (they have no cancellation points).
+  void Stop();
 
   // View settings (public for tests and the headless screenshot).
   struct Settings {
@@ -49,10 +52,12 @@ class ModeShapeView {
 
  private:
   void Start(const io::Project& project, bool inline_now);
+  void Collect();
   void Controls();
 
   using Result = std::shared_ptr<const ModeShapeSet>;
-  std::unique_ptr<BackgroundTask<Result>> task_;
+  std::unique_ptr<Job> job_;  // computing the modes
+  RetiredJobs retired_;       // computations of earlier projects, until they end
   Result shapes_;
   std::string error_;
   bool requested_ = false;  // large models: the user pressed Compute

@@ -49,7 +49,7 @@ void InstallInputWatch(GLFWwindow* w) {
 bool ShouldDraw(bool changed) {
   const double now = emscripten_get_now();
   if (changed || g_wake || now - g_last_input_ms < kSettleMs) return true;
-  const double period = g_app->RunningJobs().empty() ? kIdlePeriodMs : kBusyPeriodMs;
+  const double period = g_app->HasRunningJobs() ? kBusyPeriodMs : kIdlePeriodMs;
   return now - g_last_draw_ms >= period;
 }
 
