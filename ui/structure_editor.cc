@@ -235,8 +235,16 @@ void StructureEditor::Sync(const io::Project& project) {
   selected_ = dragging_ = -1;
 }
 
+// An edit validates what it changed: the model, parsed by the project's own parser inside the
+// project's header without its studies, so that every message about the model is the one the
+// whole project gives (the model is read before the studies) and no study's settings validator
+// runs per keystroke. What a study says about the new model (say, a parameter it varies that is
+// gone) comes when the whole project is validated, on apply (ApplyNow), and shows in the same
+// place ("Not applied: ...").
 void StructureEditor::Validate() {
-  io::Json doc = project_->document;
+  io::Json doc = io::Json::object();
+  for (const char* key : {"eigenwork", "name"})
+    if (project_->document.contains(key)) doc[key] = project_->document[key];
   doc["model"] = model_;
   try {
     io::ParseProject(doc.dump(), "structure editor");
@@ -254,6 +262,7 @@ void StructureEditor::Validate() {
 void StructureEditor::Edited(bool finished) {
   Validate();
   pending_ = !SameModel(model_, synced_);
+  if (!pending_) apply_error_.clear();  // back at the project's model: no failed apply stands
   if (finished && auto_apply_ && error_.empty() && pending_) ApplyNow();
 }
 
@@ -294,16 +303,17 @@ void StructureEditor::FieldError(const std::string& path) {
 }
 
 void StructureEditor::StatusBar() {
-  if (!error_.empty()) {
+  // The model's own error first; else why the whole project refused it when it was applied.
+  const std::string& reason = error_.empty() ? apply_error_ : error_;
+  if (!reason.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-    ImGui::TextWrapped("Not applied: %s", error_.c_str());
+    ImGui::TextWrapped("Not applied: %s", reason.c_str());
     ImGui::PopStyleColor();
   } else if (pending_) {
     ImGui::TextColored(ImVec4(0.7f, 0.45f, 0.0f, 1), "Valid edits, not applied yet.");
   } else {
     ImGui::TextColored(kOkColor, "The project has these values.");
   }
-  if (!apply_error_.empty()) ImGui::TextColored(kErrorColor, "Apply failed: %s", apply_error_.c_str());
   ImGui::Checkbox("apply valid edits when a field is left", &auto_apply_);
   ImGui::SameLine();
   ImGui::BeginDisabled(!pending_ || !error_.empty());
@@ -731,6 +741,7 @@ void StructureEditor::LumpedEditor() {
       ImGui::TableNextColumn();
       bool act = has_channel("actuators", (int)i);
       if (ImGui::Checkbox("##act", &act)) io::SetLumpedActuator(model_, (int)i, act), Edited(true);
+      field_rects_[mp + ".force"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("a unit force on this mass (an input)");
       ImGui::TableNextColumn();
       bool sen = has_channel("sensors", (int)i);

@@ -3,11 +3,13 @@
 // network: masses, springs, dampers, parameters, ground links, masses dragged in a drawing;
 // beam: elements, material, nodal masses, springs and supports).
 //
-// It edits a working copy of the project's "model" object. Every change is validated at once by
-// parsing the whole project with it (io::ParseProject), and the parser's reason is shown beside
-// the field it names; a valid edit is applied to the project when the field is left (or with
-// Apply, if auto-apply is off). An invalid edit is kept in the form for the user to fix, while
-// the project keeps its last valid model, as the JSON editor does.
+// It edits a working copy of the project's "model" object. Every change validates the model at
+// once (the project parser on the project's header with this model, no studies), and the
+// parser's reason is shown beside the field it names; a valid edit is applied to the project,
+// which validates the whole project (every study's settings against the new model), when the
+// field is left (or with Apply, if auto-apply is off); what the whole project refuses is shown
+// in the status line. An invalid edit is kept in the form for the user to fix, while the
+// project keeps its last valid model, as the JSON editor does.
 #pragma once
 
 #include <imgui.h>
@@ -44,8 +46,11 @@ class StructureEditor {
   const io::Json& model() const { return model_; }
   const std::string& error() const { return error_; }
   const std::string& error_path() const { return error_path_; }
+  /// Why the whole project refused the last applied model ("" after a successful apply).
+  const std::string& apply_error() const { return apply_error_; }
   /// Where the last frame drew the model's picture (block preview, lumped or beam drawing), and
-  /// the screen rectangle of the field bound to a JSON path: what scripted UI tests click.
+  /// the screen rectangle of the field bound to a JSON path (a lumped mass's force checkbox:
+  /// the mass's path + ".force"): what scripted UI tests click.
   const DrawingMap& drawing() const { return drawing_; }
   bool FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const;
 
@@ -80,8 +85,8 @@ class StructureEditor {
   io::Json model_;   // working copy (may be invalid)
   io::Json synced_;  // the project's model when model_ was taken from it or applied to it
   bool have_model_ = false;
-  std::string error_, error_path_;  // validation of model_
-  std::string apply_error_;
+  std::string error_, error_path_;  // validation of model_ (the model alone)
+  std::string apply_error_;         // why the last apply failed (the whole project)
   bool pending_ = false;  // valid edits not applied yet
   bool auto_apply_ = true;
 
