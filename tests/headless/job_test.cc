@@ -1,8 +1,9 @@
 // The workbench's one job mechanism (ui/job.h): a job's result and status, cooperative cancel,
 // a destructor that cancels and joins (no thread outlives its job), monotone progress, the
 // bounded iteration history, the error of a throwing work, the engine's study control bound to
-// a job, and retired jobs dropped once they stop. No test asserts a duration: the work and the
-// test meet at flags (and a job's Wait()).
+// a job, and retired jobs dropped once they stop; in the workbench, a study's job reports its
+// progress, and one abandoned by opening another project stops without holding up the frame. No
+// test asserts a duration: the work and the test meet at flags (and a job's Wait()).
 #include "job.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,11 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 #include <vector>
+
+#include "renderer.h"
+#include "support/paths.h"
 
 namespace ew::ui {
 namespace {
@@ -233,6 +238,47 @@ TEST(RetiredJobs, CancelsOnAddDropsEndedJobsAndJoinsTheRest) {
   retired.JoinAll();
   EXPECT_EQ(retired.size(), 0u);
   EXPECT_TRUE(b.saw_cancel.load());
+}
+
+// The workbench run interactively (studies on their jobs): the block's modal sweep (81 finite-
+// element samples) is started from the Project panel, reports its samples, is abandoned when
+// another project is opened (the frame goes on: the job is retired, cancelled), and a second run
+// is still going when the workbench is torn down (the App's destructor cancels and joins both).
+TEST(Job, AStudyOfTheWorkbenchRunsOnAJobAndIsAbandonedAndJoined) {
+  const std::string assets = ew_test::SourcePath("/assets");
+  std::tuple<std::string, double, std::string> running;
+  bool abandoned = false, restarted = false;
+  auto click = [](const App& app, ImGuiIO& io, const std::string& item) {
+    const auto it = app.automation_items().find(item);
+    ASSERT_NE(it, app.automation_items().end()) << item;
+    io.MousePos = ImVec2(0.5f * (it->second.first.x + it->second.second.x),
+                         0.5f * (it->second.first.y + it->second.second.y));
+  };
+  headless::DriveWorkbench(
+      assets + "/examples/block_with_hole.json", 1400, 900, assets, {{"Bode plot", false}}, 16,
+      [&](int f, App& app, ImGuiIO& io) {
+        io.MouseDown[0] = f == 3 || f == 11;
+        if (f == 2) click(app, io, "Studies>modal_sweep>Run");
+        if (f == 5) {
+          ASSERT_TRUE(app.HasRunningJobs());
+          ASSERT_TRUE(WaitFor([&] {  // the first sample done, on the job's thread
+            const auto jobs = app.RunningJobs();
+            return !jobs.empty() && std::get<1>(jobs[0]) > 0.0;
+          }));
+          running = app.RunningJobs().at(0);
+          app.OpenProjectFile(assets + "/examples/block_with_hole.json");
+          abandoned = !app.HasRunningJobs();
+        }
+        if (f == 10) click(app, io, "Studies>modal_sweep>Run");
+        if (f == 14) restarted = app.HasRunningJobs();
+      },
+      /*fixed_layout=*/false);
+  EXPECT_EQ(std::get<0>(running), "modal_sweep");
+  EXPECT_GT(std::get<1>(running), 0.0);
+  EXPECT_LT(std::get<1>(running), 1.0);
+  EXPECT_NE(std::get<2>(running).find("of 81"), std::string::npos) << std::get<2>(running);
+  EXPECT_TRUE(abandoned);
+  EXPECT_TRUE(restarted);
 }
 
 }  // namespace
