@@ -78,12 +78,16 @@ class JobControl {
   Job* job_;
 };
 
+// At namespace scope: a nested struct with default member initializers cannot be the default
+// argument of its enclosing class's constructor (clang, hence the WASM build, refuses it).
+struct JobOptions {
+  size_t history_capacity = 10000;  // iterations kept for the solver panel
+  bool run_inline = false;          // run in the constructor (headless screenshots)
+};
+
 class Job {
  public:
-  struct Options {
-    size_t history_capacity = 10000;  // iterations kept for the solver panel
-    bool run_inline = false;          // run in the constructor (headless screenshots)
-  };
+  using Options = JobOptions;
 
   /// Starts `work(JobControl&)`; its return value (if any) is the job's result. An exception
   /// thrown by the work ends the job with status kError and the exception's message.
