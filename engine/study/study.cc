@@ -76,6 +76,16 @@ io::Json StudyResult::ToJson(const std::vector<std::string>& figure_files) const
   }
   j["checks"] = checks;
   j["log"] = log;
+  io::Json progress = io::Json::array(), iterations = io::Json::array();
+  for (const auto& [f, what] : history.progress) progress.push_back({f, what});
+  for (const auto& it : history.iterations) {
+    auto finite = [](double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); };
+    iterations.push_back({it.iteration, finite(it.cost), finite(it.infeasibility)});
+  }
+  j["history"] = {{"progress", progress},
+                  {"iterations", iterations},
+                  {"dropped_progress", history.dropped_progress},
+                  {"dropped_iterations", history.dropped_iterations}};
   j["wall_seconds"] = wall_seconds;
   return j;
 }
@@ -167,9 +177,45 @@ std::string CacheKey(const StudyType& type, const io::Project& project, const St
 
 }  // namespace
 
-StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& control) {
+// The caller's control, with every report also kept in `history` (reports may come from worker
+// threads).
+class RecordingControl {
+ public:
+  RecordingControl(const RunControl& outer, StudyResult::History& history) : outer_(outer), history_(history) {
+    control_.cancel = outer.cancel;
+    control_.progress = [this](double f, const std::string& what) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (history_.progress.size() < StudyResult::History::kMaxHistory) history_.progress.emplace_back(f, what);
+        else ++history_.dropped_progress;
+      }
+      outer_.Report(f, what);
+    };
+    control_.iteration = [this](int it, double cost, double infeasibility) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (history_.iterations.size() < StudyResult::History::kMaxHistory)
+          history_.iterations.push_back({it, cost, infeasibility});
+        else ++history_.dropped_iterations;
+      }
+      outer_.ReportIteration(it, cost, infeasibility);
+    };
+  }
+  const RunControl& control() const { return control_; }
+
+ private:
+  const RunControl& outer_;
+  StudyResult::History& history_;
+  RunControl control_;
+  std::mutex mu_;
+};
+
+StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& outer) {
   auto t0 = std::chrono::steady_clock::now();
   StudyResult r;
+  StudyResult::History history;
+  RecordingControl recording(outer, history);
+  const RunControl& control = recording.control();
   const StudyType* type = FindStudyType(study.type);
   try {
     if (!type) throw InputError(study.path + ".type", "a known study type", study.type);
@@ -179,6 +225,7 @@ StudyResult RunStudy(const io::Project& project, const StudySpec& study, const R
       r.log.push_back("the same model and settings ran before in this session: stored result");
     } else {
       r = type->run(project, study, control);
+      r.history = std::move(history);
       if (!key.empty() && r.status == StudyStatus::kOk && !control.Cancelled())
         Cache().Insert(key, r);
     }

@@ -46,6 +46,19 @@ struct StudyResult {
   std::vector<Figure> figures;
   std::vector<Check> checks;      // against the study's "validation" references
   std::vector<std::string> log;  // solver messages and notes, shown in the UI's log panel
+  /// What the run reported as it went (RunControl): progress stages and solver iterations, so a
+  /// stored result and results.json carry the history the workbench showed live. Bounded: the
+  /// first kMaxHistory entries of each are kept, later ones counted.
+  struct Iteration {
+    int iteration = 0;
+    double cost = 0.0, infeasibility = 0.0;
+  };
+  struct History {
+    static constexpr size_t kMaxHistory = 20000;
+    std::vector<std::pair<double, std::string>> progress;  // fraction, stage
+    std::vector<Iteration> iterations;
+    long dropped_progress = 0, dropped_iterations = 0;
+  } history;
   double wall_seconds = 0.0;
 
   void Set(const std::string& name, double value);
@@ -100,7 +113,7 @@ struct StudyType {
   /// settings with the schema's defaults filled in. It returns what identifies the model for this study: the model's JSON
   /// without what the result does not depend on (descriptions, channel names, the value of a
   /// parameter the study sets itself), "" for a model it does not key (then nothing is kept).
-  /// A hit carries the first run's log (iterations, progress) and says it was stored.
+  /// A hit carries the first run's log and history (iterations, progress) and says it was stored.
   std::function<std::string(const io::Project&, const StudySpec&)> cache_model_key;
   /// Runs after `run` or a cache hit, on an ok result: what depends on the rest of the study's
   /// spec rather than on its model and settings (a figure of its validation references). May be

@@ -18,23 +18,29 @@ struct StaticGainSettings {
   long input = 0, output = 0;
 };
 
+const SettingsSchema& StaticGainSchema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("input", SettingKind::kChannel).Default(0).Doc("input of the channel");
+    s.Add("output", SettingKind::kChannel).Output().Default(0).Doc("output of the channel");
+    return s;
+  }();
+  return schema;
+}
+
 StaticGainSettings ReadStaticGainSettings(const io::Project& p, const io::JsonReader& s) {
   if (p.model.IsStructural())
     s.FailMessage("a state-space model for a static_gain study, got a structural model");
-  const lti::StateSpace& sys = p.model.System();
-  StaticGainSettings g;
-  if (auto in = s.Optional("input"))
-    g.input = ChannelIndex(*in, sys.B.cols(), p.model.input_names, "inputs");
-  if (auto out = s.Optional("output"))
-    g.output = ChannelIndex(*out, sys.C.rows(), p.model.output_names, "outputs");
-  return g;
+  const StudySettings in(StaticGainSchema(), s, &p.model);
+  return {in.Channel("input"), in.Channel("output")};
 }
 
 int g_static_gain_runs = 0;      // computations, to see RunStudy's cache at work
 int g_static_gain_presents = 0;
 
-StudyResult RunStaticGain(const io::Project& p, const StudySpec& spec, const RunControl&) {
+StudyResult RunStaticGain(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   ++g_static_gain_runs;
+  control.Report(0.5, "solve A x = B");
   const StaticGainSettings g =
       ReadStaticGainSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   const lti::StateSpace& sys = p.model.System();
@@ -47,6 +53,7 @@ StudyResult RunStaticGain(const io::Project& p, const StudySpec& spec, const Run
   }
   const Eigen::VectorXd x = lu.solve(sys.B.col(g.input));
   r.Set("static_gain", sys.D(g.output, g.input) - sys.C.row(g.output).dot(x));
+  control.ReportIteration(1, *r.Find("static_gain"), 0.0);
   return r;
 }
 
@@ -54,7 +61,7 @@ StudyType StaticGainStudyType() {
   StudyType t;
   t.type = "static_gain";
   t.description = "Static (DC) gain D - C A^-1 B of one channel of a state-space model";
-  t.settings_keys = {"input", "output"};
+  t.settings = StaticGainSchema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadStaticGainSettings(p, s); };
   t.run = RunStaticGain;
   // Kept for the session like the long studies (a real static gain is too cheap to keep).
@@ -117,11 +124,32 @@ TEST(StudyRegistry, RunStudyKeepsResultsByModelAndSettings) {
   EXPECT_NE(again.log.back().find("stored result"), std::string::npos);
   EXPECT_EQ(g_static_gain_presents, presents + 2) << "present runs after the computation and after a hit";
   EXPECT_EQ(*again.Find("presented"), 1.0);
-  // Another model, or other settings, compute again.
+  // The stored result carries the history of the run that computed it.
+  ASSERT_EQ(again.history.progress.size(), 1u);
+  EXPECT_EQ(again.history.progress[0].second, "solve A x = B");
+  ASSERT_EQ(again.history.iterations.size(), 1u);
+  EXPECT_NEAR(again.history.iterations[0].cost, 1.15, 1e-12);
+  // Settings that mean the same (a default written out) are the same key.
+  run(project_with({{"input", 0}, {"output", 0}}, 0.25));
+  EXPECT_EQ(g_static_gain_runs, runs + 1);
+  // Another model computes again.
   const StudyResult other_model = run(project_with({{"input", 0}}, 0.5));
   EXPECT_NEAR(*other_model.Find("static_gain"), 1.4, 1e-12);
-  run(project_with({{"input", 0}, {"output", 0}}, 0.25));
-  EXPECT_EQ(g_static_gain_runs, runs + 3);
+  EXPECT_EQ(g_static_gain_runs, runs + 2);
+}
+
+TEST(StudyRegistry, ResultsJsonCarriesTheRunsHistory) {
+  io::Json doc = TwoModeProjectWith({{"name", "dc"}, {"type", "static_gain"}, {"settings", io::Json::object()}});
+  doc["model"]["D"] = {{0.125}};  // a model no other test runs: computed, not stored
+  const io::Project p = io::ParseProject(doc.dump(), "static_gain.json");
+  int reports = 0;
+  RunControl control;
+  control.progress = [&](double, const std::string&) { ++reports; };
+  const io::Json j = RunStudy(p, *p.FindStudy("dc"), control).ToJson({});
+  EXPECT_EQ(j["history"]["progress"].size(), 1u);
+  EXPECT_EQ(j["history"]["iterations"][0][0], 1);
+  EXPECT_EQ(j["history"]["dropped_iterations"], 0);
+  EXPECT_EQ(reports, 1) << "the caller's control still sees every report";
 }
 
 TEST(StudyRegistry, ItsSettingsAreValidatedWhenTheProjectIsRead) {
