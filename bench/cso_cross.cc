@@ -11,11 +11,12 @@
 #include "cso/cso_problem.h"
 #include "cso/plant_family.h"
 #include "io/project.h"
+#include "study/study.h"
 #include "support/paths.h"
 
 int main() {
   using namespace ew;
-  const io::Project project = io::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass.json"));
+  const io::Project project = ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass.json"));
   const io::StructuralModel& model = *project.model.structure;
   cso::PdssFamilyOptions po;
   po.samples = {0.35, 0.70, 1.05, 1.40};

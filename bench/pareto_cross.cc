@@ -18,6 +18,7 @@
 #include "cso/pareto.h"
 #include "cso/plant_family.h"
 #include "io/project.h"
+#include "study/study.h"
 #include "support/paths.h"
 
 int Run(int argc, char** argv);
@@ -63,7 +64,7 @@ int Run(int argc, char** argv) {
       return 2;
     }
   }
-  const io::Project project = io::LoadProjectFile(file);
+  const io::Project project = ew::LoadProjectFile(file);
   io::StructuralModel model = *project.model.structure;
   auto& spec = std::get<structure::BlockWithHoleSpec>(model.spec);
   spec.nx = nx;

@@ -13,6 +13,7 @@
 #include "pdss/pdss_model.h"
 #include "pdss/sampling.h"
 #include "pdss/validation.h"
+#include "study/study.h"
 #include "support/paths.h"
 
 namespace {
@@ -27,7 +28,7 @@ struct Setup {
 const Setup& Data() {
   static const Setup s = [] {
     Setup x;
-    io::Project p = io::LoadProjectFile(ew_test::SourcePath("/assets/examples/block_with_hole.json"));
+    io::Project p = ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/block_with_hole.json"));
     io::StructuralModel model = *p.model.structure;
     auto& spec = std::get<structure::BlockWithHoleSpec>(model.spec);
     spec.nx = 101;

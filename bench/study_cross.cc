@@ -12,7 +12,7 @@
 
 int main() {
   const ew::io::Project p =
-      ew::io::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass_loop.json"));
+      ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass_loop.json"));
   const ew::StudySpec* spec = p.FindStudy("loop_analysis");
   if (!spec) {
     std::fprintf(stderr, "two_mass_loop.json: no study loop_analysis\n");

@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
       ew::headless::WritePng(ew::headless::RenderWorkbench(a.project, a.width, a.height, AssetsDir(), a.windows), a.out);
       return 0;
     }
-    ew::io::Project project = ew::io::LoadProjectFile(a.project);
+    ew::io::Project project = ew::LoadProjectFile(a.project);
     if (a.command == "check") {
       if (!a.out.empty()) ew::io::WriteFileAtomic(a.out, ew::io::SerializeProject(project));
       std::printf("ok: %s (%zu studies)\n", project.name.c_str(), project.studies.size());

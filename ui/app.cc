@@ -146,7 +146,7 @@ std::vector<std::string> App::ExampleFiles() const {
 
 bool App::OpenProjectText(const std::string& text, const std::string& name, const std::string& path) {
   try {
-    io::Project p = io::ParseProject(text, name);
+    io::Project p = ew::ParseProject(text, name);
     project_ = std::move(p);
     project_name_ = name;
     project_path_ = path;
@@ -181,7 +181,7 @@ bool App::OpenProjectFile(const std::string& path) {
 
 std::string App::ApplyProjectText(const std::string& text) {
   try {
-    io::Project p = io::ParseProject(text, project_name_);
+    io::Project p = ew::ParseProject(text, project_name_);
     project_ = std::move(p);
     editor_text_ = io::SerializeProject(*project_);
     editor_error_.clear();
@@ -208,7 +208,7 @@ std::string App::ApplyStudySettings(const std::string& name, const io::Json& set
     }
   if (!found) return "no study named \"" + name + "\"";
   try {
-    io::Project p = io::ParseProject(doc.dump(), project_name_);
+    io::Project p = ew::ParseProject(doc.dump(), project_name_);
     project_ = std::move(p);
     editor_text_ = io::SerializeProject(*project_);
     editor_error_.clear();
@@ -560,9 +560,9 @@ void App::ProjectPanel() {
   const auto& model = project_->model;
   ImGui::Separator();
   if (model.IsStructural())
-    ImGui::Text("Model: %s structure, %ld inputs, %ld outputs", model.type.c_str(), model.inputs(), model.outputs());
+    ImGui::Text("Model: %s structure, %ld inputs, %ld outputs", ToString(model.kind), model.inputs(), model.outputs());
   else
-    ImGui::Text("Model: %s, %ld states, %ld inputs, %ld outputs", model.type.c_str(), model.state_space.states(),
+    ImGui::Text("Model: %s, %ld states, %ld inputs, %ld outputs", ToString(model.kind), model.state_space.states(),
                 model.inputs(), model.outputs());
   ImGui::Separator();
   ImGui::TextUnformatted("Studies");

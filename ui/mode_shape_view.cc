@@ -11,7 +11,7 @@ namespace {
 constexpr long kLargeNodes = 5000;
 
 bool IsLarge(const io::Project& p) {
-  if (p.model.type != "block_with_hole") return false;
+  if (p.model.kind != ModelKind::kBlockWithHole) return false;
   const auto& b = std::get<structure::BlockWithHoleSpec>(p.model.structure->spec);
   return (long)b.nx * b.ny > kLargeNodes;
 }

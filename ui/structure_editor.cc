@@ -13,6 +13,7 @@
 #include "core/input_error.h"
 #include "io/model_edits.h"
 #include "structure/structure_json.h"
+#include "study/study.h"
 
 namespace ew::ui {
 
@@ -239,7 +240,7 @@ void StructureEditor::Validate() {
   io::Json doc = project_->document;
   doc["model"] = model_;
   try {
-    io::ParseProject(doc.dump(), "structure editor");
+    ew::ParseProject(doc.dump(), "structure editor");
     error_.clear();
     error_path_.clear();
   } catch (const InputError& e) {
@@ -401,12 +402,12 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
   }
   Sync(*project);
   StatusBar();
-  const std::string type = Str(model_, "type", "");
-  if (type == "block_with_hole")
+  const std::optional<ModelKind> kind = ParseModelKind(Str(model_, "type", ""));
+  if (kind == ModelKind::kBlockWithHole)
     BlockEditor();
-  else if (type == "lumped")
+  else if (kind == ModelKind::kLumped)
     LumpedEditor();
-  else if (type == "beam")
+  else if (kind == ModelKind::kBeam)
     BeamEditor();
   ImGui::End();
   apply_ = nullptr;

@@ -4,7 +4,7 @@
 // beam: elements, material, nodal masses, springs and supports).
 //
 // It edits a working copy of the project's "model" object. Every change is validated at once by
-// parsing the whole project with it (io::ParseProject), and the parser's reason is shown beside
+// parsing the whole project with it (ew::ParseProject), and the parser's reason is shown beside
 // the field it names; a valid edit is applied to the project when the field is left (or with
 // Apply, if auto-apply is off). An invalid edit is kept in the form for the user to fix, while
 // the project keeps its last valid model, as the JSON editor does.

@@ -14,7 +14,7 @@
 
 #include "app.h"
 #include "gl_headers.h"
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace {
 ew::ui::App* g_app = nullptr;

@@ -17,7 +17,7 @@ void CheckChannel(long count, long index, const char* what) {
 
 }  // namespace
 
-std::function<double(double)> MassFunction(const io::StructuralModel& model,
+std::function<double(double)> MassFunction(const model::StructuralModel& model,
                                            const std::string& parameter) {
   if (const auto* b = std::get_if<structure::BlockWithHoleSpec>(&model.spec)) {
     if (parameter != "Hy_percent") return {};
@@ -29,13 +29,13 @@ std::function<double(double)> MassFunction(const io::StructuralModel& model,
   return {};
 }
 
-PlantFamily TrueModelFamily(const io::StructuralModel& model, const std::string& parameter,
+PlantFamily TrueModelFamily(const model::StructuralModel& model, const std::string& parameter,
                             long output, long input) {
   if (std::string why = pdss::CheckParameterName(model, parameter); !why.empty())
     throw InputError("parameter", why, "\"" + parameter + "\"");
-  CheckChannel(io::StructuralOutputs(model), output, "output");
-  CheckChannel(io::StructuralInputs(model), input, "input");
-  auto shared = std::make_shared<const io::StructuralModel>(model);
+  CheckChannel(model::StructuralOutputs(model), output, "output");
+  CheckChannel(model::StructuralInputs(model), input, "input");
+  auto shared = std::make_shared<const model::StructuralModel>(model);
   const pdss::SampleIo io = pdss::SampleIoOf(model);
   PlantFamily f;
   f.name = "true model";
@@ -58,13 +58,13 @@ PlantFamily TrueModelFamily(const io::StructuralModel& model, const std::string&
   return f;
 }
 
-PlantFamily PdssModelFamily(const io::StructuralModel& model, const std::string& parameter,
+PlantFamily PdssModelFamily(const model::StructuralModel& model, const std::string& parameter,
                             const PdssFamilyOptions& options, long output, long input,
                             std::shared_ptr<const pdss::PdssModel>* fitted) {
   if (std::string why = pdss::CheckParameterName(model, parameter); !why.empty())
     throw InputError("parameter", why, "\"" + parameter + "\"");
-  CheckChannel(io::StructuralOutputs(model), output, "output");
-  CheckChannel(io::StructuralInputs(model), input, "input");
+  CheckChannel(model::StructuralOutputs(model), output, "output");
+  CheckChannel(model::StructuralInputs(model), input, "input");
   const long n = static_cast<long>(options.samples.size());
   if (n < 2) throw InputError("pdss.samples", "at least 2 sample values", std::to_string(n));
   Eigen::MatrixXd points(n, 1);

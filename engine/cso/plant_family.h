@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cso/cso_problem.h"
-#include "io/structural_model.h"
+#include "model/structural_model.h"
 #include "pdss/pdss_model.h"
 #include "pdss/sampling.h"
 
@@ -18,14 +18,14 @@ namespace ew::cso {
 
 /// m(p) for the α term of eq. (2-4): the block's mass as a function of Hy_percent; empty (the
 /// mass is p itself, §2-6) for other models and parameters.
-std::function<double(double)> MassFunction(const io::StructuralModel& model,
+std::function<double(double)> MassFunction(const model::StructuralModel& model,
                                            const std::string& parameter);
 
 /// The true model: the structure with `parameter` set to p, all its computed modes (frequency
 /// order, mass-normalized, pdss::TrueModel), channel (output, input). Throws ew::InputError when
 /// the parameter cannot be sampled on this model; evaluating an inadmissible p throws too (the
 /// optimizers report that as a failed evaluation).
-PlantFamily TrueModelFamily(const io::StructuralModel& model, const std::string& parameter,
+PlantFamily TrueModelFamily(const model::StructuralModel& model, const std::string& parameter,
                             long output = 0, long input = 0);
 
 struct PdssFamilyOptions {
@@ -39,7 +39,7 @@ struct PdssFamilyOptions {
 /// The PDSS model of the structure in `parameter` and its family P(p) (channel (output, input)).
 /// `fitted` (if not null) receives the model for reports. Throws ew::InputError for invalid
 /// options; a failed sample solve throws std::runtime_error with the solver's message.
-PlantFamily PdssModelFamily(const io::StructuralModel& model, const std::string& parameter,
+PlantFamily PdssModelFamily(const model::StructuralModel& model, const std::string& parameter,
                             const PdssFamilyOptions& options, long output = 0, long input = 0,
                             std::shared_ptr<const pdss::PdssModel>* fitted = nullptr);
 

@@ -2,14 +2,14 @@
 // rest of it consistent: removing a mass renumbers the springs, dampers, actuators and sensors
 // that refer to later masses and drops those that referred to it, with their input/output
 // names; removing a beam element does the same for the nodes. The structure editors of the UI
-// make their changes through these, then validate the whole project (io::ParseProject), so an
+// make their changes through these, then validate the whole project (ew::ParseProject), so an
 // edit never leaves the document in a state the editor cannot show. None of these validates
 // values: that is the parser's job, whose message names the field.
 #pragma once
 
 #include <string>
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 namespace ew::io {
 

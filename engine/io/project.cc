@@ -7,17 +7,15 @@
 #include <regex>
 #include <sstream>
 
-#include "study/study.h"
-
 namespace ew::io {
 
 namespace {
 
 Model ParseModel(const JsonReader& m) {
   Model model;
-  model.type = m.Required("type").OneOf({"statespace", "lumped", "beam", "block_with_hole"});
-  if (model.type != "statespace") {
-    model.structure = std::make_shared<const StructuralModel>(ParseStructuralModel(m));
+  model.kind = ReadModelKind(m.Required("type"));
+  if (IsStructural(model.kind)) {
+    model.structure = std::make_shared<const model::StructuralModel>(model::ParseStructuralModel(m));
     auto names = [&](const char* key, long count, std::vector<std::string>& out) {
       if (auto r = m.Optional(key)) {
         out = r->StringArray();
@@ -25,8 +23,8 @@ Model ParseModel(const JsonReader& m) {
           throw InputError(r->path(), std::to_string(count) + " names", std::to_string(out.size()) + " names");
       }
     };
-    names("input_names", StructuralInputs(*model.structure), model.input_names);
-    names("output_names", StructuralOutputs(*model.structure), model.output_names);
+    names("input_names", model::StructuralInputs(*model.structure), model.input_names);
+    names("output_names", model::StructuralOutputs(*model.structure), model.output_names);
     return model;
   }
   m.RejectUnknownKeys({"type", "A", "B", "C", "D", "input_names", "output_names", "state_names",
@@ -62,14 +60,14 @@ Model ParseModel(const JsonReader& m) {
 
 }  // namespace
 
-long Model::inputs() const { return structure ? StructuralInputs(*structure) : state_space.inputs(); }
-long Model::outputs() const { return structure ? StructuralOutputs(*structure) : state_space.outputs(); }
+long Model::inputs() const { return structure ? model::StructuralInputs(*structure) : state_space.inputs(); }
+long Model::outputs() const { return structure ? model::StructuralOutputs(*structure) : state_space.outputs(); }
 
-const StructuralAnalysis& Model::Analysis() const {
-  if (!structure) throw InputError("model.type", "a structural model (lumped, beam, block_with_hole)", type);
+const model::StructuralAnalysis& Model::Analysis() const {
+  if (!structure) throw InputError("model.type", "a structural model (lumped, beam, block_with_hole)", ToString(kind));
   std::call_once(cache_->once, [this] {
     try {
-      cache_->analysis = AnalyzeStructure(*structure);
+      cache_->analysis = model::AnalyzeStructure(*structure);
       if (!cache_->analysis.modes.ok()) cache_->error = "modal analysis failed: " + cache_->analysis.modes.message;
     } catch (const std::exception& e) {
       cache_->error = e.what();
@@ -87,7 +85,8 @@ const StudySpec* Project::FindStudy(const std::string& n) const {
   return nullptr;
 }
 
-Project ParseProject(const std::string& text, const std::string& source_name) {
+Project ParseProject(const std::string& text, const std::string& source_name,
+                     const StudyChecker& checker) {
   Project p;
   p.document = ParseJsonText(text, source_name);
   JsonReader root(p.document, "");
@@ -114,14 +113,7 @@ Project ParseProject(const std::string& text, const std::string& source_name) {
       if (!std::regex_match(spec.name, kName) || spec.name.size() > 64)
         name.Fail("a study name of letters, digits, '_', '-', '.' (at most 64, used as a folder)");
       if (p.FindStudy(spec.name)) name.Fail("a study name not used before");
-      JsonReader type = s.Required("type");
-      const StudyType* st = FindStudyType(type.String());
-      if (!st) {
-        std::string list;
-        for (const auto& t : StudyTypes()) list += (list.empty() ? "\"" : ", \"") + t.type + "\"";
-        type.Fail("a study type (one of " + list + ")");
-      }
-      spec.type = st->type;
+      spec.type = checker.Type(s.Required("type"));
       static const Json kEmpty = Json::object();
       if (auto settings = s.Optional("settings")) {
         if (!settings->IsObject()) settings->Fail("an object of settings");
@@ -129,18 +121,17 @@ Project ParseProject(const std::string& text, const std::string& source_name) {
       } else {
         spec.settings = Json::object();
       }
-      JsonReader settings_reader(spec.settings, s.path() + ".settings");
-      settings_reader.RejectUnknownKeys(st->settings_keys);
-      st->validate(p, settings_reader);
+      checker.CheckSettings(p, spec.type, JsonReader(spec.settings, s.path() + ".settings"));
       if (auto figs = s.Optional("figures")) {
         spec.figures = figs->StringArray();
+        const std::vector<std::string> figures = checker.Figures(spec.type);
         for (size_t k = 0; k < spec.figures.size(); ++k) {
           bool known = false;
-          for (const auto& f : st->figures) known = known || f == spec.figures[k];
+          for (const auto& f : figures) known = known || f == spec.figures[k];
           if (!known) {
             std::string list;
-            for (const auto& f : st->figures) list += (list.empty() ? "\"" : ", \"") + f + "\"";
-            figs->At(k).Fail("a figure of study type \"" + st->type + "\" (" + list + ")");
+            for (const auto& f : figures) list += (list.empty() ? "\"" : ", \"") + f + "\"";
+            figs->At(k).Fail("a figure of study type \"" + spec.type + "\" (" + list + ")");
           }
         }
       }
@@ -173,8 +164,6 @@ std::string ReadTextFile(const std::string& file) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-Project LoadProjectFile(const std::string& file) { return ParseProject(ReadTextFile(file), file); }
 
 namespace {
 bool IsScalar(const Json& j) { return !j.is_array() && !j.is_object(); }

@@ -5,7 +5,7 @@
 //    "linear_solver": "auto" | "supernodal_llt" | "simplicial_ldlt" | "cholmod_supernodal"}
 #pragma once
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "modal/modal_analysis.h"
 
 namespace ew::modal {

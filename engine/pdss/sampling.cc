@@ -13,8 +13,8 @@ namespace ew::pdss {
 
 namespace {
 
-bool IsBlock(const io::StructuralModel& m) { return m.type == "block_with_hole"; }
-bool IsLumped(const io::StructuralModel& m) { return m.type == "lumped"; }
+bool IsBlock(const model::StructuralModel& m) { return m.kind == ModelKind::kBlockWithHole; }
+bool IsLumped(const model::StructuralModel& m) { return m.kind == ModelKind::kLumped; }
 
 std::string List(const std::vector<std::string>& names) {
   std::string out;
@@ -23,7 +23,7 @@ std::string List(const std::vector<std::string>& names) {
 }
 
 // The model with the parameter values of p applied (lumped: plain parameters; block: hole size).
-io::StructuralModel Apply(const io::StructuralModel& model, const std::vector<std::string>& names,
+model::StructuralModel Apply(const model::StructuralModel& model, const std::vector<std::string>& names,
                           const Eigen::VectorXd& p, const std::string& path) {
   if ((long)names.size() != p.size())
     throw InputError(path, std::to_string(names.size()) + " parameter values",
@@ -31,7 +31,7 @@ io::StructuralModel Apply(const io::StructuralModel& model, const std::vector<st
   for (const auto& n : names)
     if (std::string why = CheckParameterName(model, n); !why.empty())
       throw InputError(path, "expected " + why);
-  io::StructuralModel m = model;
+  model::StructuralModel m = model;
   if (IsLumped(m)) {
     auto& net = std::get<structure::LumpedNetwork>(m.spec);
     for (size_t i = 0; i < names.size(); ++i)
@@ -58,7 +58,7 @@ std::string Key(const std::string& model_key, const std::vector<std::string>& na
 
 }  // namespace
 
-std::vector<std::string> SampleableParameters(const io::StructuralModel& model) {
+std::vector<std::string> SampleableParameters(const model::StructuralModel& model) {
   std::vector<std::string> out;
   if (IsLumped(model)) {
     for (const auto& p : std::get<structure::LumpedNetwork>(model.spec).parameters)
@@ -69,12 +69,12 @@ std::vector<std::string> SampleableParameters(const io::StructuralModel& model) 
   return out;
 }
 
-std::string CheckParameterName(const io::StructuralModel& model, const std::string& name) {
+std::string CheckParameterName(const model::StructuralModel& model, const std::string& name) {
   const std::vector<std::string> ok = SampleableParameters(model);
   if (std::find(ok.begin(), ok.end(), name) != ok.end()) return {};
   if (!IsLumped(model) && !IsBlock(model))
     return "a lumped or block_with_hole model (they have parameters to sample), not model type \"" +
-           model.type + "\"";
+           std::string(ToString(model.kind)) + "\"";
   if (IsLumped(model))
     for (const auto& q : std::get<structure::LumpedNetwork>(model.spec).parameters)
       if (q.name == name && !q.of.empty())
@@ -84,7 +84,7 @@ std::string CheckParameterName(const io::StructuralModel& model, const std::stri
          List(ok) + "), not \"" + name + "\"";
 }
 
-SampleIo SampleIoOf(const io::StructuralModel& model) {
+SampleIo SampleIoOf(const model::StructuralModel& model) {
   SampleIo io;
   if (IsBlock(model)) {  // io rows per sample: [actuator u, sensor u]
     io.L = Eigen::MatrixXd::Zero(2, 1);
@@ -95,7 +95,7 @@ SampleIo SampleIoOf(const io::StructuralModel& model) {
   if (!IsLumped(model))
     throw InputError("model.type",
                      "a lumped or block_with_hole model (they have parameters to sample)",
-                     "\"" + model.type + "\"");
+                     "\"" + std::string(ToString(model.kind)) + "\"");
   std::vector<long> dofs = model.modal.actuator_dofs;
   for (const auto& s : model.modal.sensors)
     if (std::find(dofs.begin(), dofs.end(), s.dof) == dofs.end()) dofs.push_back(s.dof);
@@ -110,9 +110,9 @@ SampleIo SampleIoOf(const io::StructuralModel& model) {
   return io;
 }
 
-void CheckParameterPoint(const io::StructuralModel& model, const std::vector<std::string>& names,
+void CheckParameterPoint(const model::StructuralModel& model, const std::vector<std::string>& names,
                          const Eigen::VectorXd& p, const std::string& path) {
-  io::StructuralModel m = Apply(model, names, p, path);
+  model::StructuralModel m = Apply(model, names, p, path);
   if (IsLumped(m)) {
     try {
       std::get<structure::LumpedNetwork>(m.spec).Validate("model.network");
@@ -124,12 +124,12 @@ void CheckParameterPoint(const io::StructuralModel& model, const std::vector<std
   }
 }
 
-std::shared_ptr<const StructuralSample> SolveSample(const io::StructuralModel& model,
+std::shared_ptr<const StructuralSample> SolveSample(const model::StructuralModel& model,
                                                     const std::vector<std::string>& names,
                                                     const Eigen::VectorXd& p,
                                                     std::string* message) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::StructuralModel m = Apply(model, names, p, "parameters");
+  model::StructuralModel m = Apply(model, names, p, "parameters");
   auto out = std::make_shared<StructuralSample>();
   out->p = p;
   modal::ModalResult r;
@@ -201,7 +201,7 @@ size_t SampleCache::size() const {
   return map_.size();
 }
 
-SampleSet SampleStructure(const io::StructuralModel& model, const std::vector<std::string>& names,
+SampleSet SampleStructure(const model::StructuralModel& model, const std::vector<std::string>& names,
                           const Eigen::MatrixXd& points, const SamplingOptions& options,
                           const core::Control& control, double progress_from, double progress_to) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "io/structural_model.h"
+#include "model/structural_model.h"
 #include "lti/state_space.h"
 #include "modal/modal_state_space.h"
 #include "core/parallel.h"
@@ -51,22 +51,22 @@ struct SampleIo {
 
 /// The io layout of a structural model (lumped, block_with_hole). Throws ew::InputError for a
 /// model type that has no parameters to sample (beam).
-SampleIo SampleIoOf(const io::StructuralModel& model);
+SampleIo SampleIoOf(const model::StructuralModel& model);
 
 /// The parameter names a model type accepts, for messages.
-std::vector<std::string> SampleableParameters(const io::StructuralModel& model);
+std::vector<std::string> SampleableParameters(const model::StructuralModel& model);
 /// Empty if `name` can be sampled on this model, else what was expected (for an InputError).
-std::string CheckParameterName(const io::StructuralModel& model, const std::string& name);
+std::string CheckParameterName(const model::StructuralModel& model, const std::string& name);
 
 /// Throws ew::InputError (path `path`) when `names`/`p` cannot be applied to the model: unknown or
 /// derived parameter, a mass that becomes non-positive, a hole that is not on the mesh (cheap,
 /// no solve).
-void CheckParameterPoint(const io::StructuralModel& model, const std::vector<std::string>& names,
+void CheckParameterPoint(const model::StructuralModel& model, const std::vector<std::string>& names,
                          const Eigen::VectorXd& p, const std::string& path);
 
 /// Solves the structure at p (num_modes of the model's modal setup). A solver failure is
 /// reported in `*message` and returns nullptr.
-std::shared_ptr<const StructuralSample> SolveSample(const io::StructuralModel& model,
+std::shared_ptr<const StructuralSample> SolveSample(const model::StructuralModel& model,
                                                     const std::vector<std::string>& names,
                                                     const Eigen::VectorXd& p, std::string* message);
 
@@ -106,7 +106,7 @@ struct SampleSet {
 
 /// Solves the structure at every row of `points` (in parallel, cached). Call CheckParameterPoint
 /// first for input errors with JSON paths; a solver failure or a cancel comes back in the set.
-SampleSet SampleStructure(const io::StructuralModel& model, const std::vector<std::string>& names,
+SampleSet SampleStructure(const model::StructuralModel& model, const std::vector<std::string>& names,
                           const Eigen::MatrixXd& points, const SamplingOptions& options = {},
                           const core::Control& control = {}, double progress_from = 0.0,
                           double progress_to = 1.0);

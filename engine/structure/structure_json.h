@@ -23,7 +23,7 @@
 //    edge)}; the force acts in x and the sensor measures u, as in thesis A figures 6-1 and 6-8.
 #pragma once
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "structure/beam.h"
 #include "structure/block_with_hole.h"
 #include "structure/lumped.h"

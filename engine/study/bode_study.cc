@@ -45,9 +45,9 @@ structure::LumpedNetwork WithParameter(const io::Project& p, const std::string& 
 }
 
 OverlaySettings ReadOverlay(const io::Project& p, const io::JsonReader& o) {
-  if (p.model.type != "lumped")
+  if (p.model.kind != ModelKind::kLumped)
     throw InputError(o.path(), "an overlay only for a lumped model (it varies a named parameter of the network)",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   if (!o.IsObject())
     o.Fail("an object {\"parameter\", \"values\"} or {\"parameter\", \"from\", \"to\", \"count\"}");
   o.RejectUnknownKeys({"parameter", "values", "from", "to", "count"});

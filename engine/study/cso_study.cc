@@ -67,9 +67,9 @@ void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::
 }
 
 CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   s.RejectUnknownKeys({"parameter", "input", "output", "bounds", "start", "alpha", "weight", "pdss",
                        "true_model", "pdss_model", "integrated", "nested", "exchange", "solver",
                        "seed", "methods", "mesh"});

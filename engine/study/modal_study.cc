@@ -14,7 +14,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   if (!p.model.IsStructural()) {
     r.status = StudyStatus::kError;
     r.message = "study type \"modal\" needs a structural model (lumped, beam or block_with_hole), got \"" +
-                p.model.type + "\"";
+                std::string(ToString(p.model.kind)) + "\"";
     return r;
   }
   control.Report(0.05, "assembly and eigen-solve");
@@ -74,7 +74,7 @@ StudyType ModalStudyType() {
   t.validate = [](const io::Project& p, const io::JsonReader& s) {
     if (!p.model.IsStructural())
       throw InputError(s.path(), "a project whose model is structural (lumped, beam, block_with_hole) for a modal study",
-                       "model type \"" + p.model.type + "\"");
+                       "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   };
   t.run = Run;
   return t;

@@ -19,9 +19,9 @@ struct SweepSettings {
 };
 
 SweepSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (p.model.type != "block_with_hole")
+  if (p.model.kind != ModelKind::kBlockWithHole)
     throw InputError(s.path(), "a project whose model is a block_with_hole for a modal_sweep",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   SweepSettings w;
   if (auto v = s.Optional("hy_from")) w.from = v->NumberInRange(0.0, 100.0);
   if (auto v = s.Optional("hy_to")) w.to = v->NumberInRange(0.0, 100.0);

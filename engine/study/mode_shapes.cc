@@ -118,7 +118,7 @@ std::vector<bool> ChooseSamples(int n, const std::vector<bool>& lines, int max_p
 
 // ---- block with a hole -----------------------------------------------------------------------
 
-ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const io::StructuralAnalysis& a,
+ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const model::StructuralAnalysis& a,
                          const ModeShapeOptions& o) {
   const int nx = spec.nx, ny = spec.ny, nxe = nx - 1, nye = ny - 1;
   if ((long)a.block_solid.size() != (long)nxe * nye || (long)a.full_to_free.size() != 2L * nx * ny)
@@ -147,7 +147,7 @@ ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const io::Str
   const std::vector<bool> sy = ChooseSamples(ny, rows, o.max_points_per_line);
 
   ModeShapeSet s;
-  s.model_type = "block_with_hole";
+  s.model_kind = ModelKind::kBlockWithHole;
   // Interior element edges along the chosen grid lines, broken where the line leaves the solid.
   LayerBuilder mesh(ShapeLayer::Role::kMesh, "mesh", false, false, modes);
   for (int j = 0; j < ny; ++j) {
@@ -260,8 +260,8 @@ ModeShapeSet BlockShapes(const structure::BlockWithHoleSpec& spec, const io::Str
 
 // ---- beam ----------------------------------------------------------------------------------
 
-ModeShapeSet BeamShapes(const structure::BeamModel& beam, const io::StructuralModel& model,
-                        const io::StructuralAnalysis& a, const ModeShapeOptions& o) {
+ModeShapeSet BeamShapes(const structure::BeamModel& beam, const model::StructuralModel& model,
+                        const model::StructuralAnalysis& a, const ModeShapeOptions& o) {
   const int nodes = beam.nodes();
   if ((long)a.full_to_free.size() != 2L * nodes)
     throw InputError("model.beam", "an analysis of this beam (" + std::to_string(nodes) + " nodes)",
@@ -275,7 +275,7 @@ ModeShapeSet BeamShapes(const structure::BeamModel& beam, const io::StructuralMo
   auto at_node = [&](int n) { return [&, n](int r) { return std::make_pair(0.0, w(n, r)); }; };
 
   ModeShapeSet s;
-  s.model_type = "beam";
+  s.model_kind = ModelKind::kBeam;
   LayerBuilder axis(ShapeLayer::Role::kOutline, "beam", false, true, modes);
   const int per = std::max(2, o.beam_points_per_element);
   for (int e = 0; e < nodes - 1; ++e) {
@@ -318,8 +318,8 @@ ModeShapeSet BeamShapes(const structure::BeamModel& beam, const io::StructuralMo
 // straight, between masses further apart an arc above it), a ground spring a zig-zag down to an
 // anchor. The points of a spring move by linear interpolation between its ends, so it
 // stretches and tilts with the masses.
-ModeShapeSet LumpedShapes(const structure::LumpedNetwork& net, const io::StructuralModel& model,
-                          const io::StructuralAnalysis& a) {
+ModeShapeSet LumpedShapes(const structure::LumpedNetwork& net, const model::StructuralModel& model,
+                          const model::StructuralAnalysis& a) {
   const int n = (int)net.masses.size();
   const Eigen::MatrixXd& phi = a.modes.modes;
   if (phi.rows() != n)
@@ -338,7 +338,7 @@ ModeShapeSet LumpedShapes(const structure::LumpedNetwork& net, const io::Structu
   }
 
   ModeShapeSet s;
-  s.model_type = "lumped";
+  s.model_kind = ModelKind::kLumped;
   LayerBuilder springs(ShapeLayer::Role::kSprings, "springs", false, false, modes);
   LayerBuilder anchors(ShapeLayer::Role::kSupports, "ground", true, true, modes);
   // A zig-zag from p to q whose ends move with displacement functions dp, dq.
@@ -410,7 +410,7 @@ double HermiteDeflection(double l, double xi, double w_a, double theta_a, double
          l * (x3 - x2) * theta_b;
 }
 
-ModeShapeSet ComputeModeShapes(const io::StructuralModel& model, const io::StructuralAnalysis& analysis,
+ModeShapeSet ComputeModeShapes(const model::StructuralModel& model, const model::StructuralAnalysis& analysis,
                                const ModeShapeOptions& options) {
   if (options.max_grid_lines < 2 || options.max_points_per_line < 2 || options.beam_points_per_element < 2)
     throw InputError("mode shape options", "max_grid_lines, max_points_per_line, beam_points_per_element >= 2",
@@ -418,9 +418,9 @@ ModeShapeSet ComputeModeShapes(const io::StructuralModel& model, const io::Struc
   if (!analysis.modes.ok())
     throw InputError("model.modal", "solved modes", "a failed modal analysis: " + analysis.modes.message);
   ModeShapeSet s;
-  if (model.type == "block_with_hole")
+  if (model.kind == ModelKind::kBlockWithHole)
     s = BlockShapes(std::get<structure::BlockWithHoleSpec>(model.spec), analysis, options);
-  else if (model.type == "beam")
+  else if (model.kind == ModelKind::kBeam)
     s = BeamShapes(std::get<structure::BeamModel>(model.spec), model, analysis, options);
   else
     s = LumpedShapes(std::get<structure::LumpedNetwork>(model.spec), model, analysis);
@@ -433,7 +433,7 @@ ModeShapeSet ComputeModeShapes(const io::StructuralModel& model, const io::Struc
 std::string ModeShapesLegend(const ModeShapeSet& shapes) {
   std::string s = "deformed in blue, undeformed in red";
   if (shapes.Find(ShapeLayer::Role::kSupports) && !shapes.Find(ShapeLayer::Role::kSupports)->x.empty())
-    s += shapes.model_type == "lumped" ? ", ground grey" : ", supports grey";
+    s += shapes.model_kind == ModelKind::kLumped ? ", ground grey" : ", supports grey";
   return s + ", actuator orange, sensor green";
 }
 
@@ -523,7 +523,7 @@ Figure ModeShapesFigure(const ModeShapeSet& shapes, const std::string& title, co
       if (!o.undeformed && l.role != ShapeLayer::Role::kSupports) continue;
       Series u;
       const bool named = l.role == ShapeLayer::Role::kOutline ||
-                         (l.role == ShapeLayer::Role::kMasses && shapes.model_type == "lumped");
+                         (l.role == ShapeLayer::Role::kMasses && shapes.model_kind == ModelKind::kLumped);
       u.label = (named ? "undeformed" : "") + std::string("##u_") + l.name;
       u.x = l.x;
       u.y = l.y;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/structural_model.h"
+#include "model/structural_analysis.h"
 #include "study/figure.h"
 
 namespace ew {
@@ -36,7 +36,7 @@ struct ShapeLayer {
 /// The modes of one structure as drawings. Displacements are scaled per mode so that the
 /// largest displacement of any node is 1 (the sign rule of thesis A §3-2 is kept).
 struct ModeShapeSet {
-  std::string model_type;  // "lumped", "beam", "block_with_hole"
+  ModelKind model_kind = ModelKind::kLumped;
   std::vector<ShapeLayer> layers;
   std::vector<double> omega;  // rad/s per mode, ascending
   int rigid_body_modes = 0;
@@ -63,7 +63,7 @@ struct ModeShapeOptions {
 
 /// The drawing of `model` and its modes from `analysis` (which must hold solved modes). Throws
 /// ew::InputError if the analysis does not belong to the model (sizes differ).
-ModeShapeSet ComputeModeShapes(const io::StructuralModel& model, const io::StructuralAnalysis& analysis,
+ModeShapeSet ComputeModeShapes(const model::StructuralModel& model, const model::StructuralAnalysis& analysis,
                                const ModeShapeOptions& options = {});
 
 /// What the figure of a mode-shape set shows.

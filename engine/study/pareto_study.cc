@@ -110,16 +110,16 @@ io::StructuralModel StudyModel(const io::Project& p, const ParetoSettings& w) {
 }
 
 ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a pareto study",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   s.RejectUnknownKeys({"parameter", "values", "bounds", "start", "weight", "method", "nested",
                        "integrated", "pdss", "orderings", "true_model", "alpha", "contour_alpha",
                        "fixed_controller", "exchange", "solver", "seed", "threads", "mesh"});
   ParetoSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
-  if (p.model.type != "block_with_hole") w.parameter = "m";
+  if (p.model.kind != ModelKind::kBlockWithHole) w.parameter = "m";
   if (auto v = s.Optional("parameter")) w.parameter = v->String();
   if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
     (s.Has("parameter") ? s.Required("parameter") : s).FailMessage("expected " + why);
@@ -200,7 +200,7 @@ ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   w.pdss.local.modes = 4;
   w.pdss.local.scaling = pdss::ModeScaling::kMass;
   w.pdss.fit.underdetermined = pdss::Underdetermined::kMinimumNormScaled;
-  if (p.model.type != "block_with_hole") {
+  if (p.model.kind != ModelKind::kBlockWithHole) {
     w.pdss.samples = {o.p.lower, o.p.lower + (o.p.upper - o.p.lower) / 3,
                       o.p.lower + 2 * (o.p.upper - o.p.lower) / 3, o.p.upper};
     w.pdss.local.modes = 0;

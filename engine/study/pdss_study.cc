@@ -60,10 +60,10 @@ io::StructuralModel StudyModel(const io::Project& p, const PdssSettings& w) {
 }
 
 PdssSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
     throw InputError(s.path(),
                      "a project whose model is lumped or block_with_hole for a pdss study",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   PdssSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);

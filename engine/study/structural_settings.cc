@@ -12,7 +12,7 @@ namespace ew {
 void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* ny) {
   const auto v = s.Optional("mesh");
   if (!v) return;
-  if (p.model.type != "block_with_hole") v->Fail("no mesh (the model is not a block_with_hole)");
+  if (p.model.kind != ModelKind::kBlockWithHole) v->Fail("no mesh (the model is not a block_with_hole)");
   const Eigen::VectorXd m = v->Vector(2);
   const int x = (int)m[0], y = (int)m[1];
   if (m[0] != x || m[1] != y || x < 3 || y < 3 || x % 2 == 0 || y % 2 == 0)
@@ -21,8 +21,8 @@ void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* 
   *ny = y;
 }
 
-io::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny) {
-  io::StructuralModel m = *p.model.structure;
+model::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny) {
+  model::StructuralModel m = *p.model.structure;
   if (nx) {
     auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
     spec.nx = nx;
@@ -71,7 +71,7 @@ void ReadCsoCommon(const io::JsonReader& s, const std::string& parameter, cso::C
   if (auto v = s.Optional("seed")) o.seed = (std::uint64_t)v->IntegerInRange(0, 1LL << 53);
 }
 
-void ReadPdssFamily(const io::JsonReader& q, const io::StructuralModel& model,
+void ReadPdssFamily(const io::JsonReader& q, const model::StructuralModel& model,
                     const std::string& parameter, bool with_ordering, cso::PdssFamilyOptions& o) {
   std::vector<std::string> keys = {"samples", "order", "modes", "scaling", "underdetermined"};
   if (with_ordering) keys.push_back("ordering");

@@ -16,7 +16,7 @@ namespace ew {
 void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* ny);
 
 /// The project's structural model with the block's mesh set to nx × ny (nx = 0: unchanged).
-io::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny);
+model::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny);
 
 /// [lower, upper] with lower < upper.
 cso::Interval ReadInterval(const io::JsonReader& r);
@@ -28,7 +28,7 @@ void ReadCsoCommon(const io::JsonReader& s, const std::string& parameter, cso::C
 
 /// The `pdss` block {samples, order, modes, scaling, underdetermined, and `ordering` if
 /// with_ordering} of the PDSS plant family; samples are checked on `model`.
-void ReadPdssFamily(const io::JsonReader& q, const io::StructuralModel& model,
+void ReadPdssFamily(const io::JsonReader& q, const model::StructuralModel& model,
                     const std::string& parameter, bool with_ordering, cso::PdssFamilyOptions& o);
 
 }  // namespace ew

@@ -220,4 +220,41 @@ StudyResult RunStudy(const io::Project& project, const StudySpec& study, const R
   return r;
 }
 
+// ---- loading projects: io/ parses the document, the registered study types check the studies --
+
+namespace {
+
+class RegisteredStudyTypes final : public io::StudyChecker {
+ public:
+  std::string Type(const io::JsonReader& type) const override { return Find(type).type; }
+  void CheckSettings(const io::Project& project, const std::string& type,
+                     const io::JsonReader& settings) const override {
+    const StudyType* st = FindStudyType(type);
+    settings.RejectUnknownKeys(st->settings_keys);
+    st->validate(project, settings);
+  }
+  std::vector<std::string> Figures(const std::string& type) const override {
+    return FindStudyType(type)->figures;
+  }
+
+ private:
+  static const StudyType& Find(const io::JsonReader& type) {
+    const StudyType* st = FindStudyType(type.String());
+    if (!st) {
+      std::string list;
+      for (const auto& t : StudyTypes()) list += (list.empty() ? "\"" : ", \"") + t.type + "\"";
+      type.Fail("a study type (one of " + list + ")");
+    }
+    return *st;
+  }
+};
+
+}  // namespace
+
+io::Project ParseProject(const std::string& text, const std::string& source_name) {
+  return io::ParseProject(text, source_name, RegisteredStudyTypes());
+}
+
+io::Project LoadProjectFile(const std::string& file) { return ParseProject(io::ReadTextFile(file), file); }
+
 }  // namespace ew

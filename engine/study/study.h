@@ -118,4 +118,11 @@ bool RegisterStudyType(StudyType (*factory)(), const char* where);
 /// message; a cancel request as kCancelled.
 StudyResult RunStudy(const io::Project& project, const StudySpec& study, const RunControl& control);
 
+/// Parses and validates a project (io::ParseProject) with the registered study types checking
+/// each study's type, settings and figures as they are read. Throws ew::InputError naming the
+/// JSON path on any problem. The entry point for every runner, the UI and the tests.
+io::Project ParseProject(const std::string& text, const std::string& source_name);
+/// Reads a file and parses it; an unreadable file is an InputError naming the file.
+io::Project LoadProjectFile(const std::string& file);
+
 }  // namespace ew

@@ -47,7 +47,7 @@ std::pair<double, double> ClosedFormResonance(double m, double zeta) {
 double AsNumber(const io::Json& j) { return j.get<double>(); }
 
 TEST(BodeOverlay, TwoMassFigure2_5ElevenMasses) {
-  const io::Project p = io::LoadProjectFile(kTwoMass);
+  const io::Project p = ew::LoadProjectFile(kTwoMass);
   const StudySpec* spec = p.FindStudy("bode_masses");
   ASSERT_NE(spec, nullptr);
   const StudyResult r = RunStudy(p, *spec, {});
@@ -113,7 +113,7 @@ TEST(BodeOverlay, TwoMassFigure2_5ElevenMasses) {
 TEST(BodeOverlay, ExplicitValuesGiveTheSameResponsesAsTheRange) {
   io::Json doc = io::Json::parse(io::ReadTextFile(kTwoMass));
   doc["studies"][2]["settings"]["overlay"] = io::Json::parse(R"({"parameter": "m", "values": [0.455, 1.19]})");
-  const io::Project p = io::ParseProject(doc.dump(), "two_mass.json");
+  const io::Project p = ew::ParseProject(doc.dump(), "two_mass.json");
   const StudyResult r = RunStudy(p, *p.FindStudy("bode_masses"), {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   const Figure* f = r.FindFigure("bode");
@@ -131,7 +131,7 @@ std::string OverlayError(const std::string& overlay, const std::string& model_ty
   for (auto& s : doc["studies"])
     if (s["type"] == "bode") s["settings"]["overlay"] = io::Json::parse(overlay);
   try {
-    io::ParseProject(doc.dump(), "x.json");
+    ew::ParseProject(doc.dump(), "x.json");
   } catch (const InputError& e) {
     return e.what();
   }

@@ -110,7 +110,7 @@ TEST(FrequencyResponse, PoleOnImaginaryAxisGivesInfiniteGain) {
 }
 
 TEST(BodeStudy, ExampleProjectReportsThePeak) {
-  io::Project p = io::LoadProjectFile(ew_test::SourcePath("/assets/examples/statespace_bode.json"));
+  io::Project p = ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/statespace_bode.json"));
   const StudySpec* spec = p.FindStudy("bode");
   ASSERT_NE(spec, nullptr);
   StudyResult r = RunStudy(p, *spec, {});
@@ -143,7 +143,7 @@ namespace ew {
 namespace {
 
 TEST(BodeStudy, PoleZeroMapHoldsThePolesAndTheTransmissionZeros) {
-  io::Project p = io::LoadProjectFile(ew_test::SourcePath("/assets/examples/statespace_bode.json"));
+  io::Project p = ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/statespace_bode.json"));
   StudyResult r = RunStudy(p, *p.FindStudy("bode"), {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   const Figure* f = r.FindFigure("pzmap");

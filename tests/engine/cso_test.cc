@@ -24,7 +24,7 @@ namespace {
 const std::string kTwoMass = ew_test::SourcePath("/assets/examples/two_mass.json");
 
 const io::StructuralModel& Model() {
-  static const io::Project p = io::LoadProjectFile(kTwoMass);
+  static const io::Project p = ew::LoadProjectFile(kTwoMass);
   return *p.model.structure;
 }
 
@@ -317,7 +317,7 @@ TEST(CsoInput, StudySettingsNameTheJsonPath) {
   for (auto& s : doc["studies"])
     if (s["type"] == "cso") s["settings"]["bounds"]["omega_b"] = {5, 1};
   try {
-    io::ParseProject(doc.dump(), "two_mass.json");
+    ew::ParseProject(doc.dump(), "two_mass.json");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("settings.bounds.omega_b"), std::string::npos) << e.what();
@@ -326,7 +326,7 @@ TEST(CsoInput, StudySettingsNameTheJsonPath) {
   for (auto& s : doc["studies"])
     if (s["type"] == "cso") s["settings"]["nested"]["delta"] = 10;  // above step0 = 5
   try {
-    io::ParseProject(doc.dump(), "two_mass.json");
+    ew::ParseProject(doc.dump(), "two_mass.json");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("settings.nested.delta: expected a positive number below "

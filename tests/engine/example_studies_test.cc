@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "io/project.h"
-#include "io/structural_model.h"
+#include "model/structural_analysis.h"
 #include "structure/block_with_hole.h"
 #include "study/study.h"
 #include "support/paths.h"
@@ -18,7 +18,7 @@ namespace {
 const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 void ExpectAllReferencesReproduced(const std::string& file) {
-  io::Project p = io::LoadProjectFile(kExamples + file);
+  io::Project p = ew::LoadProjectFile(kExamples + file);
   for (const auto& s : p.studies) {
     StudyResult r = RunStudy(p, s, {});
     // A backend compiled out of this build (Ipopt in WASM) is an honest error, not a pass.
@@ -48,7 +48,7 @@ TEST(ExampleStudies, BlockStudiesRunOnACoarseMesh) {
   doc["studies"][1]["settings"]["hy_from"] = 10;
   doc["studies"][1]["settings"]["hy_to"] = 40;
   doc["studies"][1]["settings"]["hy_step"] = 10;
-  io::Project p = io::ParseProject(doc.dump(), "coarse block");
+  io::Project p = ew::ParseProject(doc.dump(), "coarse block");
   StudyResult modal = RunStudy(p, *p.FindStudy("modal"), {});
   ASSERT_EQ(modal.status, StudyStatus::kOk) << modal.message;
   EXPECT_NEAR(*modal.Find("mass_kg"), 737.1, 0.5);  // the mass does not depend on the mesh
@@ -74,7 +74,7 @@ TEST(ExampleStudies, BottomSensorBlockOnACoarseMesh) {
   io::Json doc = io::Json::parse(text);
   doc["model"]["block"]["nx"] = 21;
   doc["model"]["block"]["ny"] = 201;
-  io::Project p = io::ParseProject(doc.dump(), "coarse block, bottom sensor");
+  io::Project p = ew::ParseProject(doc.dump(), "coarse block, bottom sensor");
   // modal and pareto (which keeps the full mesh of its `mesh` setting, so it still reads here).
   ASSERT_EQ(p.studies.size(), 2u);
   EXPECT_EQ(p.studies[1].type, "pareto");
@@ -90,7 +90,7 @@ TEST(ExampleStudies, BottomSensorBlockOnACoarseMesh) {
 TEST(ExampleStudies, BottomSensorIsTheNodeAt51mmOnTheFullMesh) {
   // Figure 6-8: 17 % of Ly above the bottom. On 201 x 401 nodes that is node row 68 exactly
   // (68 x 0.3/400 m = 0.051 m), rightmost column: node 68 * 201 + 200.
-  io::Project p = io::LoadProjectFile(kExamples + "block_with_hole_bottom_sensor.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "block_with_hole_bottom_sensor.json");
   const auto& spec = std::get<structure::BlockWithHoleSpec>(p.model.structure->spec);
   EXPECT_EQ(spec.sensor, structure::BlockSensor::kRightEdgeHeight);
   structure::BlockWithHoleModel m = structure::BuildBlockWithHole(spec);
@@ -105,7 +105,7 @@ TEST(ExampleStudies, ModalSweepRejectsAHoleOffTheGrid) {
   io::Json doc = io::Json::parse(text);
   doc["studies"][1]["settings"]["mesh"] = {21, 40};
   try {
-    io::ParseProject(doc.dump(), "bad mesh");
+    ew::ParseProject(doc.dump(), "bad mesh");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("studies[1].settings.mesh: expected [nx, ny] with odd integers"),

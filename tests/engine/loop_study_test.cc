@@ -19,7 +19,7 @@ namespace {
 const std::string kExample = ew_test::SourcePath("/assets/examples/two_mass_loop.json");
 
 StudyResult RunExample() {
-  io::Project p = io::LoadProjectFile(kExample);
+  io::Project p = ew::LoadProjectFile(kExample);
   const StudySpec* spec = p.FindStudy("loop_analysis");
   EXPECT_NE(spec, nullptr);
   return spec ? RunStudy(p, *spec, {}) : StudyResult();
@@ -35,8 +35,8 @@ TEST(LoopStudy, ExampleModelIsTheTwoMassPlant) {
   // The example's lumped network, reduced to mass-normalized modes, has the input-output behaviour
   // of the modal form (3-15) (whose states are scaled to a first entry of 1): same poles, same
   // frequency response.
-  io::Project p = io::LoadProjectFile(kExample);
-  ASSERT_EQ(p.model.type, "lumped");
+  io::Project p = ew::LoadProjectFile(kExample);
+  ASSERT_EQ(p.model.kind, ModelKind::kLumped);
   const lti::StateSpace G = lti::TwoMassPlant(0.8944, 0.02);
   const lti::StateSpace& s = p.model.System();
   ASSERT_EQ(s.A.rows(), 4);
@@ -156,7 +156,7 @@ std::string ParseErrorWithSettings(const std::string& settings) {
   io::Json doc = io::Json::parse(io::ReadTextFile(kExample));
   doc["studies"][0]["settings"] = io::Json::parse(settings);
   try {
-    io::ParseProject(doc.dump(), "two_mass_loop.json");
+    ew::ParseProject(doc.dump(), "two_mass_loop.json");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -209,7 +209,7 @@ TEST(LoopStudy, UnstableLoopIsAnErrorWithoutNonFiniteQuantities) {
   // Kp far above the gain margin (10.8 dB ≈ ×3.5): the closed loop is unstable.
   io::Json doc = io::Json::parse(io::ReadTextFile(kExample));
   doc["studies"][0]["settings"]["controller"]["Kp"] = 42.0825 * 10;
-  io::Project p = io::ParseProject(doc.dump(), "unstable");
+  io::Project p = ew::ParseProject(doc.dump(), "unstable");
   StudyResult r = RunStudy(p, p.studies[0], {});
   EXPECT_EQ(r.status, StudyStatus::kError);
   EXPECT_NE(r.message.find("the closed loop is unstable"), std::string::npos) << r.message;

@@ -47,7 +47,7 @@ TEST(ModeShapes, HermiteInterpolationIsExactForCubics) {
 }
 
 TEST(ModeShapes, LumpedMassesMoveByTheirModeEntries) {
-  io::Project p = io::LoadProjectFile(kExamples + "five_dof.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "five_dof.json");
   const auto& a = p.model.Analysis();
   ModeShapeSet s = ComputeModeShapes(*p.model.structure, a);
   ASSERT_EQ(s.modes(), 5);
@@ -84,7 +84,7 @@ TEST(ModeShapes, LumpedMassesMoveByTheirModeEntries) {
 }
 
 TEST(ModeShapes, TwoMassRigidBodyModeMovesBothMassesEqually) {
-  io::Project p = io::LoadProjectFile(kExamples + "two_mass.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "two_mass.json");
   ModeShapeSet s = ComputeModeShapes(*p.model.structure, p.model.Analysis());
   ASSERT_EQ(s.modes(), 2);
   EXPECT_EQ(s.rigid_body_modes, 1);
@@ -96,7 +96,7 @@ TEST(ModeShapes, TwoMassRigidBodyModeMovesBothMassesEqually) {
 }
 
 TEST(ModeShapes, CantileverDeflectionFollowsNodesAndIsZeroAtTheClamp) {
-  io::Project p = io::LoadProjectFile(kExamples + "cantilever_3el.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "cantilever_3el.json");
   const auto& a = p.model.Analysis();
   ModeShapeSet s = ComputeModeShapes(*p.model.structure, a);
   ASSERT_EQ(s.modes(), 6);
@@ -133,7 +133,7 @@ io::Project CoarseBlock(int nx, int ny, double hy) {
   doc["model"]["block"]["ny"] = ny;
   doc["model"]["block"]["Hy_percent"] = hy;
   doc["studies"].erase(1);  // the sweep
-  return io::ParseProject(doc.dump(), "coarse block");
+  return ew::ParseProject(doc.dump(), "coarse block");
 }
 
 TEST(ModeShapes, BlockOutlineIsTheOuterAndTheHoleBoundaryMovingWithTheNodes) {
@@ -202,7 +202,7 @@ TEST(ModeShapes, FullThesisMeshIsDrawnWithinThePointBudget) {
   structure::BlockWithHoleSpec spec;  // Table 6-1, Hy = 5 %
   structure::BlockWithHoleModel b = structure::BuildBlockWithHole(spec);
   io::StructuralModel model;
-  model.type = "block_with_hole";
+  model.kind = ModelKind::kBlockWithHole;
   model.spec = spec;
   io::StructuralAnalysis a;
   a.modes.modes = Eigen::MatrixXd::Ones(b.fe.size(), 2);
@@ -228,7 +228,7 @@ TEST(ModeShapes, FullThesisMeshIsDrawnWithinThePointBudget) {
 }
 
 TEST(ModeShapes, ModalStudyDrawsOnePanelPerModeSideBySide) {
-  io::Project p = io::LoadProjectFile(kExamples + "cantilever_3el.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "cantilever_3el.json");
   StudyResult r = RunStudy(p, *p.FindStudy("modal"), {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   const Figure* f = r.FindFigure("mode_shapes");

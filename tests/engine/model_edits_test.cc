@@ -21,7 +21,7 @@ Json Example(const std::string& file) { return Json::parse(ReadTextFile(kExample
 // "" when the document is a valid project, else the parser's message.
 std::string ErrorOf(const Json& doc) {
   try {
-    ParseProject(doc.dump(), "edited");
+    ew::ParseProject(doc.dump(), "edited");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -68,7 +68,7 @@ TEST(ModelEdits, ActuatorsAndSensorsCarryTheirNames) {
   SetLumpedSensor(model, 0, true);
   EXPECT_EQ(model["output_names"], Json::array({"position of m2", "position of m1"}));
   EXPECT_EQ(ErrorOf(doc), "");
-  Project p = ParseProject(doc.dump(), "edited");
+  Project p = ew::ParseProject(doc.dump(), "edited");
   EXPECT_EQ(p.model.inputs(), 2);
   EXPECT_EQ(p.model.outputs(), 2);
   SetLumpedActuator(model, 0, false);
@@ -85,7 +85,7 @@ TEST(ModelEdits, LinksAndMassesAddedAreParsed) {
   EXPECT_EQ(model["network"]["masses"][2]["position"], Json::array({2.0, 0.3}));
   EXPECT_EQ(model["network"]["dampers"][0]["j"], "ground");
   ASSERT_EQ(ErrorOf(doc), "");
-  Project p = ParseProject(doc.dump(), "edited");
+  Project p = ew::ParseProject(doc.dump(), "edited");
   const auto& net = std::get<structure::LumpedNetwork>(p.model.structure->spec);
   EXPECT_EQ(net.masses.size(), 3u);
   EXPECT_DOUBLE_EQ(net.masses[2].draw_y, 0.3);
@@ -139,7 +139,7 @@ TEST(ModelEdits, BlockActuatorAndSensorPickedAtNodes) {
   SetBlockSensorAt(doc["model"], 0.6, 0.03 * 5);         // right edge, mid height
   EXPECT_EQ(doc["model"]["block"]["actuator_at"], Json::array({0.15, 0.09}));
   ASSERT_EQ(ErrorOf(doc), "");
-  Project p = ParseProject(doc.dump(), "picked");
+  Project p = ew::ParseProject(doc.dump(), "picked");
   const auto& spec = std::get<structure::BlockWithHoleSpec>(p.model.structure->spec);
   const structure::BlockGrid g = structure::BlockWithHoleGrid(spec);
   EXPECT_EQ(g.actuator_node, 3 * 13 + 3);

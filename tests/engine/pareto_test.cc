@@ -27,7 +27,7 @@ namespace {
 const std::string kExamples = ew_test::SourcePath("/assets/examples/");
 
 cso::PlantFamily BlockPdss(const std::string& file) {
-  const io::Project project = io::LoadProjectFile(kExamples + file);
+  const io::Project project = ew::LoadProjectFile(kExamples + file);
   cso::PdssFamilyOptions po;
   po.samples = {5, 32, 59, 85};
   po.order = 3;
@@ -133,7 +133,7 @@ TEST(ParetoBlock, TopRightSensorReproducesTable64AndFigure66) {
 TEST(ParetoBlock, TopRightOptimumIsConfirmedOnTheTrueModelAt36Percent) {
   // FINDINGS.md: at exactly 35 % modes 2 and 3 are nearly degenerate on the true model; 36 % is
   // the value to confirm on (Table 6-4's nested columns: 1905 rad/s).
-  const io::Project project = io::LoadProjectFile(kExamples + "block_with_hole.json");
+  const io::Project project = ew::LoadProjectFile(kExamples + "block_with_hole.json");
   const cso::PlantFamily truth = cso::TrueModelFamily(*project.model.structure, "Hy_percent");
   const cso::ParetoFront f = cso::ComputeParetoFront(truth, BlockOptions({36}));
   ASSERT_TRUE(f.ok()) << f.message;
@@ -274,7 +274,7 @@ TEST(ParetoInput, BadOptionsAreAnInvalidInputStatusNamingTheField) {
 
 TEST(ParetoInput, APlantThatThrowsFailsItsPointOnlyAndCancelStops) {
   // The 2-mass true model at m = 0.8944 (Table 5-1), and a value where the family throws.
-  const io::Project project = io::LoadProjectFile(kExamples + "two_mass.json");
+  const io::Project project = ew::LoadProjectFile(kExamples + "two_mass.json");
   const cso::PlantFamily truth = cso::TrueModelFamily(*project.model.structure, "m");
   cso::PlantFamily f = truth;
   f.plant = [truth](double m) {
@@ -308,7 +308,7 @@ std::string SettingsError(const std::string& settings) {
   io::Json doc = io::Json::parse(io::ReadTextFile(kExamples + "block_with_hole.json"));
   doc["studies"] = io::Json::array({{{"name", "p"}, {"type", "pareto"}, {"settings", io::Json::parse(settings)}}});
   try {
-    io::ParseProject(doc.dump(), "block");
+    ew::ParseProject(doc.dump(), "block");
   } catch (const InputError& e) {
     return e.what();
   }

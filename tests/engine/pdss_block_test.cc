@@ -17,6 +17,7 @@
 #include "pdss/pdss_model.h"
 #include "pdss/sampling.h"
 #include "pdss/validation.h"
+#include "study/study.h"
 #include "support/paths.h"
 
 namespace ew::pdss {
@@ -33,7 +34,7 @@ class PdssBlock : public ::testing::Test {
  protected:
   static io::StructuralModel Model() {
     io::Project project =
-        io::LoadProjectFile(ew_test::SourcePath("/assets/examples/block_with_hole.json"));
+        ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/block_with_hole.json"));
     io::StructuralModel model = *project.model.structure;  // 8 modes, ζ = 0.005
     auto& spec = std::get<structure::BlockWithHoleSpec>(model.spec);
     spec.nx = 21;

@@ -20,7 +20,7 @@ bool HasLog(const StudyResult& r, const std::string& text) {
 }
 
 TEST(PdssStudy, TwoMassExampleWritesTheTable41QuantitiesMaskAndFigures) {
-  io::Project p = io::LoadProjectFile(kExamples + "two_mass.json");
+  io::Project p = ew::LoadProjectFile(kExamples + "two_mass.json");
   const StudySpec* spec = p.FindStudy("pdss");
   ASSERT_NE(spec, nullptr);
   StudyResult r = RunStudy(p, *spec, {});
@@ -88,7 +88,7 @@ io::Json CoarseBlockProject(int points) {
 }
 
 TEST(PdssStudy, BlockOnACoarseMeshWithTheShapeOrdering) {
-  io::Project p = io::ParseProject(CoarseBlockProject(9).dump(), "coarse block");
+  io::Project p = ew::ParseProject(CoarseBlockProject(9).dump(), "coarse block");
   std::vector<double> fractions;
   RunControl c;
   c.progress = [&](double f, const std::string&) { fractions.push_back(f); };
@@ -107,7 +107,7 @@ TEST(PdssStudy, BlockOnACoarseMeshWithTheShapeOrdering) {
 }
 
 TEST(PdssStudy, CancelStopsTheStudy) {
-  io::Project p = io::ParseProject(CoarseBlockProject(17).dump(), "coarse block");
+  io::Project p = ew::ParseProject(CoarseBlockProject(17).dump(), "coarse block");
   std::atomic<bool> cancel{false};
   RunControl c;
   c.cancel = &cancel;
@@ -128,7 +128,7 @@ TEST(PdssStudy, TwoParametersOnATensorGrid) {
     "studies": [{"name": "p", "type": "pdss", "settings": {
       "parameters": [{"name": "ma", "from": 0.5, "to": 1.5, "samples": 3}, {"name": "mb", "values": [0.5, 1, 1.5]}],
       "orders": [1, 2], "validation": {"points": 4, "w_min": 10, "w_max": 100, "frequencies": 50}}}]})";
-  io::Project p = io::ParseProject(text, "two parameters");
+  io::Project p = ew::ParseProject(text, "two parameters");
   StudyResult r = RunStudy(p, p.studies[0], {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   EXPECT_EQ(*r.Find("samples"), 9.0);
@@ -143,7 +143,7 @@ std::string ParseError(io::Json settings, const std::string& model = "two_mass.j
   io::Json doc = io::Json::parse(io::ReadTextFile(kExamples + model));
   doc["studies"] = io::Json::array({{{"name", "p"}, {"type", "pdss"}, {"settings", settings}}});
   try {
-    io::ParseProject(doc.dump(), "t");
+    ew::ParseProject(doc.dump(), "t");
   } catch (const InputError& e) {
     return e.what();
   }

@@ -19,6 +19,7 @@
 #include "pdss/pdss_model.h"
 #include "pdss/sampling.h"
 #include "pdss/validation.h"
+#include "study/study.h"
 #include "support/paths.h"
 
 namespace ew::pdss {
@@ -27,7 +28,7 @@ namespace {
 class PdssTwoMass : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    project_ = new io::Project(io::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass.json")));
+    project_ = new io::Project(ew::LoadProjectFile(ew_test::SourcePath("/assets/examples/two_mass.json")));
     points_ = Eigen::MatrixXd(4, 1);
     points_ << 0.35, 0.70, 1.05, 1.40;
     SampleSet set = SampleStructure(*project_->model.structure, {"m"}, points_);

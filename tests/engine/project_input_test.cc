@@ -20,7 +20,7 @@ const std::string kCorpus = ew_test::SourcePath("/tests/corpus");
 
 std::string ErrorOf(const std::string& text, const std::string& name) {
   try {
-    io::ParseProject(text, name);
+    ew::ParseProject(text, name);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -43,7 +43,7 @@ TEST(ProjectInput, CorpusFilesFailWithTheExpectedMessage) {
 }
 
 TEST(ProjectInput, ValidMinimalProjectParses) {
-  io::Project p = io::ParseProject(
+  io::Project p = ew::ParseProject(
       R"({"eigenwork": 1, "name": "first order", "model": {"type": "statespace",
           "A": [[-2]], "B": [[1]], "C": [[2]]}, "studies": [{"name": "b", "type": "bode"}]})",
       "inline");
@@ -55,7 +55,7 @@ TEST(ProjectInput, ValidMinimalProjectParses) {
 
 TEST(ProjectInput, OpenOfAMissingFileNamesTheFile) {
   try {
-    io::LoadProjectFile("/nonexistent/dir/p.json");
+    ew::LoadProjectFile("/nonexistent/dir/p.json");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/p.json: cannot open the file"), std::string::npos);
@@ -73,10 +73,10 @@ void ForEachLeaf(io::Json& j, const std::function<void(io::Json&)>& visit) {
 
 void ExpectParsesOrReports(const std::string& text, const std::string& what) {
   try {
-    io::Project p = io::ParseProject(text, what);
+    io::Project p = ew::ParseProject(text, what);
     // The full finite-element mesh takes seconds per solve: its damaged variants are only parsed
     // (the parse is where bad input must be caught); all other models also run every study.
-    if (p.model.type == "block_with_hole") return;
+    if (p.model.kind == ModelKind::kBlockWithHole) return;
     for (const auto& s : p.studies) {
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;

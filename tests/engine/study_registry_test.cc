@@ -88,7 +88,7 @@ TEST(StudyRegistry, ATypeRegisteredInItsOwnFileRunsLikeTheEngineTypes) {
                           {"validation",
                            {{"static_gain",
                              {{"value", 0.9}, {"tolerance", 1e-12}, {"source", "closed form"}}}}}};
-  const io::Project p = io::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
+  const io::Project p = ew::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
   const StudyResult r = RunStudy(p, *p.FindStudy("dc"), RunControl{});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   const double* gain = r.Find("static_gain");
@@ -102,7 +102,7 @@ TEST(StudyRegistry, RunStudyKeepsResultsByModelAndSettings) {
   const auto project_with = [](const io::Json& settings, double d) {
     io::Json doc = TwoModeProjectWith({{"name", "dc"}, {"type", "static_gain"}, {"settings", settings}});
     doc["model"]["D"] = {{d}};
-    return io::ParseProject(doc.dump(), "static_gain.json");
+    return ew::ParseProject(doc.dump(), "static_gain.json");
   };
   const auto run = [](const io::Project& p) { return RunStudy(p, *p.FindStudy("dc"), RunControl{}); };
   const io::Project a = project_with({{"input", 0}}, 0.25);
@@ -127,7 +127,7 @@ TEST(StudyRegistry, RunStudyKeepsResultsByModelAndSettings) {
 TEST(StudyRegistry, ItsSettingsAreValidatedWhenTheProjectIsRead) {
   const io::Json study = {{"name", "dc"}, {"type", "static_gain"}, {"settings", {{"input", 3}}}};
   try {
-    io::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
+    ew::ParseProject(TwoModeProjectWith(study).dump(), "static_gain.json");
     FAIL() << "an input index out of range must be refused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("studies[0].settings.input"), std::string::npos) << e.what();

@@ -25,7 +25,7 @@ TEST(HeadlessCsoFigure, SensitivityOpenLoopAndLineSearchRender) {
       s["settings"]["methods"] = {"integrated", "nested_half"};
       s.erase("validation");
     }
-  const io::Project p = io::ParseProject(doc.dump(), "two_mass.json");
+  const io::Project p = ew::ParseProject(doc.dump(), "two_mass.json");
   const StudyResult r = RunStudy(p, *p.FindStudy("cso"), {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   for (const char* name : {"sensitivity", "open_loop", "line_search"}) {

@@ -25,7 +25,7 @@ using test::PixelAt;
 using test::Rgb;
 
 StudyResult RunExample() {
-  io::Project p = io::LoadProjectFile(kAssets + "/examples/statespace_bode.json");
+  io::Project p = ew::LoadProjectFile(kAssets + "/examples/statespace_bode.json");
   return RunStudy(p, *p.FindStudy("bode"), {});
 }
 

@@ -51,7 +51,7 @@ StudyResult CoarseBlockModal() {
   io::Json doc = io::Json::parse(io::ReadTextFile(kAssets + "/examples/block_with_hole.json"));
   doc["model"]["block"]["nx"] = 41;  // 40 x 80 elements of 15 x 3.75 mm; Hy = 5 % is 4 rows
   doc["model"]["block"]["ny"] = 81;
-  io::Project p = io::ParseProject(doc.dump(), "coarse block");
+  io::Project p = ew::ParseProject(doc.dump(), "coarse block");
   return RunStudy(p, *p.FindStudy("modal"), {});
 }
 

@@ -35,7 +35,7 @@ io::Json ShortParetoProject() {
 }
 
 TEST(HeadlessParetoFigure, FrontAlphaContourOptimumAndFixedControllerRender) {
-  const io::Project p = io::ParseProject(ShortParetoProject().dump(), "block_with_hole.json");
+  const io::Project p = ew::ParseProject(ShortParetoProject().dump(), "block_with_hole.json");
   const StudyResult r = RunStudy(p, p.studies[0], {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   for (const char* name : {"pareto", "alpha_sweep", "contour", "optimum_loop", "optimum_sensitivity",

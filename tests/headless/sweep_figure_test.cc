@@ -27,7 +27,7 @@ TEST(HeadlessSweepFigure, ModeSwitchesAreMarkedWhereTheTableSays) {
   doc["studies"][1]["settings"]["mesh"] = {21, 41};  // Hy resolution 5 %
   doc["studies"][1]["settings"]["hy_step"] = 5;
   doc["studies"][1].erase("validation");  // the thesis values hold on the 101 x 201 mesh
-  io::Project p = io::ParseProject(doc.dump(), "coarse sweep");
+  io::Project p = ew::ParseProject(doc.dump(), "coarse sweep");
   StudyResult r = RunStudy(p, *p.FindStudy("modal_sweep"), {});
   ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
   const Figure* fig = r.FindFigure("frequencies");

@@ -59,7 +59,7 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
     host.mark("Bode plot>overlay");
   }
   // Large finite-element models take seconds to reduce: computed on request, off the UI thread.
-  const bool large = model.type == "block_with_hole";
+  const bool large = model.kind == ModelKind::kBlockWithHole;
   const bool running = host.running(kJob);
   if (large && !host.result(kJob) && !running) {
     ImGui::SameLine();

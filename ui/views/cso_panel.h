@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 #include "study/study.h"
 #include "views/study_view.h"
 

@@ -12,7 +12,7 @@
 
 #include "core/input_error.h"
 
-namespace ew::io {
+namespace ew {
 
 using Json = nlohmann::ordered_json;
 
@@ -50,6 +50,8 @@ class JsonReader {
   bool Boolean() const;
   std::string String() const;
   std::string OneOf(std::initializer_list<const char*> choices) const;
+  /// The same for a list built at run time (a string↔enum table, e.g. model/model_kind.h).
+  std::string OneOf(const std::vector<std::string>& choices) const;
   std::vector<std::string> StringArray() const;
 
   /// A vector of finite numbers, optionally of a required length (-1: any).
@@ -69,4 +71,13 @@ class JsonReader {
 /// Parses text as JSON; a syntax error becomes an InputError naming line and column.
 Json ParseJsonText(const std::string& text, const std::string& source_name);
 
-}  // namespace ew::io
+/// The readers' names from when they lived in io/ (project files): the studies and the UI write
+/// io::Json and io::JsonReader throughout.
+namespace io {
+using ::ew::Describe;
+using ::ew::Json;
+using ::ew::JsonReader;
+using ::ew::ParseJsonText;
+}  // namespace io
+
+}  // namespace ew

@@ -1,9 +1,9 @@
-#include "io/json_reader.h"
+#include "core/json_reader.h"
 
 #include <cmath>
 #include <sstream>
 
-namespace ew::io {
+namespace ew {
 
 std::string Describe(const Json& v) {
   auto shorten = [](std::string s) {
@@ -141,11 +141,15 @@ std::string JsonReader::String() const {
 }
 
 std::string JsonReader::OneOf(std::initializer_list<const char*> choices) const {
+  return OneOf(std::vector<std::string>(choices.begin(), choices.end()));
+}
+
+std::string JsonReader::OneOf(const std::vector<std::string>& choices) const {
   std::string list;
-  for (const char* c : choices) list += std::string(list.empty() ? "" : ", ") + "\"" + c + "\"";
+  for (const std::string& c : choices) list += std::string(list.empty() ? "" : ", ") + "\"" + c + "\"";
   if (!value_->is_string()) Fail("one of " + list);
   std::string s = value_->get<std::string>();
-  for (const char* c : choices)
+  for (const std::string& c : choices)
     if (s == c) return s;
   Fail("one of " + list);
 }
@@ -235,4 +239,4 @@ Json ParseJsonText(const std::string& text, const std::string& source_name) {
   }
 }
 
-}  // namespace ew::io
+}  // namespace ew

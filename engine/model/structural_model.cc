@@ -1,23 +1,11 @@
-#include "io/structural_model.h"
-
-#include <chrono>
+#include "model/structural_model.h"
 
 #include "modal/modal_json.h"
 #include "structure/structure_json.h"
 
-namespace ew::io {
+namespace ew::model {
 
 namespace {
-
-// Full dof number -> free index of an assembled model, with the JSON path for messages.
-long FreeIndexOrThrow(const std::vector<long>& full_to_free, long dof, const std::string& path) {
-  if (dof < 0 || dof >= (long)full_to_free.size())
-    throw InputError(path, "a dof number in [0, " + std::to_string(full_to_free.size() - 1) + "]",
-                     std::to_string(dof));
-  long f = full_to_free[dof];
-  if (f < 0) throw InputError(path, "a dof that is not fixed by a support", "fixed dof " + std::to_string(dof));
-  return f;
-}
 
 ModalSetup ParseModalSetup(const JsonReader& r, bool io_fixed_by_model) {
   r.RejectUnknownKeys({"solver", "damping", "actuators", "sensors"});
@@ -64,28 +52,30 @@ ModalSetup ParseModalSetup(const JsonReader& r, bool io_fixed_by_model) {
 
 StructuralModel ParseStructuralModel(const JsonReader& m) {
   StructuralModel s;
-  s.type = m.Required("type").String();
+  JsonReader type = m.Required("type");
+  s.kind = ReadModelKind(type);
+  if (s.kind == ModelKind::kStateSpace) type.Fail("a structural model type (lumped, beam, block_with_hole)");
   const std::vector<std::string> common = {"type", "modal", "input_names", "output_names", "description"};
   auto keys = [&](const char* own) {
     std::vector<std::string> k = common;
     k.push_back(own);
     return k;
   };
-  if (s.type == "lumped") {
+  if (s.kind == ModelKind::kLumped) {
     m.RejectUnknownKeys(keys("network"));
     s.spec = structure::ParseLumped(m.Required("network"));
-  } else if (s.type == "beam") {
+  } else if (s.kind == ModelKind::kBeam) {
     m.RejectUnknownKeys(keys("beam"));
     s.spec = structure::ParseBeam(m.Required("beam"));
   } else {
     m.RejectUnknownKeys(keys("block"));
     s.spec = structure::ParseBlockWithHole(m.Required("block"));
   }
-  const bool block = s.type == "block_with_hole";
+  const bool block = s.kind == ModelKind::kBlockWithHole;
   JsonReader modal = m.Required("modal");
   s.modal = ParseModalSetup(modal, block);
   // Dof numbers are checked against the model's size now (cheap), so a bad dof fails at open.
-  if (s.type == "lumped") {
+  if (s.kind == ModelKind::kLumped) {
     const auto& net = std::get<structure::LumpedNetwork>(s.spec);
     const long n = (long)net.masses.size();
     for (size_t i = 0; i < s.modal.actuator_dofs.size(); ++i)
@@ -94,7 +84,7 @@ StructuralModel ParseStructuralModel(const JsonReader& m) {
     for (size_t i = 0; i < s.modal.sensors.size(); ++i)
       if (s.modal.sensors[i].dof >= n)
         modal.Required("sensors").At(i).Required("dof").Fail("a mass index in [0, " + std::to_string(n - 1) + "]");
-  } else if (s.type == "beam") {
+  } else if (s.kind == ModelKind::kBeam) {
     const auto& beam = std::get<structure::BeamModel>(s.spec);
     const long n = 2L * beam.nodes();
     for (size_t i = 0; i < s.modal.actuator_dofs.size(); ++i)
@@ -108,59 +98,10 @@ StructuralModel ParseStructuralModel(const JsonReader& m) {
 }
 
 long StructuralInputs(const StructuralModel& s) {
-  return s.type == "block_with_hole" ? 1 : (long)s.modal.actuator_dofs.size();
+  return s.kind == ModelKind::kBlockWithHole ? 1 : (long)s.modal.actuator_dofs.size();
 }
 long StructuralOutputs(const StructuralModel& s) {
-  return s.type == "block_with_hole" ? 1 : (long)s.modal.sensors.size();
+  return s.kind == ModelKind::kBlockWithHole ? 1 : (long)s.modal.sensors.size();
 }
 
-StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
-  StructuralAnalysis a;
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<long> act;
-  std::vector<modal::ModalSensor> sensors = s.modal.sensors;
-  if (s.type == "lumped") {
-    structure::LumpedMatrices lm = structure::AssembleLumped(std::get<structure::LumpedNetwork>(s.spec));
-    a.mass_kg = lm.total_mass;
-    a.free_dofs = lm.M.rows();
-    a.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    a.modes = modal::ComputeModes(lm.K, lm.M, s.modal.solver);
-    act = s.modal.actuator_dofs;
-  } else {
-    structure::AssembledModel fe;
-    modal::ModalOptions solver = s.modal.solver;
-    if (s.type == "beam") {
-      fe = structure::AssembleBeam(std::get<structure::BeamModel>(s.spec));
-      for (size_t i = 0; i < s.modal.actuator_dofs.size(); ++i)
-        act.push_back(FreeIndexOrThrow(fe.full_to_free, s.modal.actuator_dofs[i],
-                                       "model.modal.actuators[" + std::to_string(i) + "]"));
-      for (size_t i = 0; i < sensors.size(); ++i)
-        sensors[i].dof = FreeIndexOrThrow(fe.full_to_free, sensors[i].dof,
-                                          "model.modal.sensors[" + std::to_string(i) + "].dof");
-    } else {
-      structure::BlockWithHoleModel b = structure::BuildBlockWithHole(std::get<structure::BlockWithHoleSpec>(s.spec));
-      // The grid's nested dissection: less fill than AMD (docs/validation_notes/block_with_hole.md).
-      if (solver.ordering.empty()) solver.ordering = b.NestedDissectionOrdering();
-      fe = std::move(b.fe);
-      act = {b.actuator_dof};
-      sensors = {modal::ModalSensor{b.sensor_dof, modal::SensorKind::kDisplacement}};
-      a.block_solid = std::move(b.solid);
-      a.block_actuator_node = b.actuator_node;
-      a.block_sensor_node = b.sensor_node;
-    }
-    a.full_to_free = fe.full_to_free;
-    a.mass_kg = fe.mass;
-    a.free_dofs = fe.size();
-    a.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    a.modes = modal::ComputeModes(fe.K, fe.M, solver);
-  }
-  if (!a.modes.ok()) return a;
-  modal::ModalBasis basis = modal::BasisFromResult(a.modes);
-  Eigen::VectorXd zeta = s.modal.damping.size() == 1
-                             ? Eigen::VectorXd::Constant(basis.omega.size(), s.modal.damping[0])
-                             : s.modal.damping;
-  a.state_space = modal::BuildModalStateSpace(basis, zeta, modal::UnitForces(basis.modes.rows(), act), sensors);
-  return a;
-}
-
-}  // namespace ew::io
+}  // namespace ew::model
