@@ -7,6 +7,9 @@ add_library(ew_test_paths STATIC support/paths.cc)
 target_include_directories(ew_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ew_test_paths PRIVATE EW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The engine's layering: every #include of engine/ against the graph of engine/CMakeLists.txt.
+add_test(NAME engine_layering COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-layering.sh ${CMAKE_SOURCE_DIR})
+
 if(EIGENWORK_WASM)
   # GoogleTest from Debian's source tree, compiled with emcc.
   set(GTEST_SRC /usr/src/googletest/googletest)
