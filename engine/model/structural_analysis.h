@@ -98,6 +98,7 @@ struct StructuralAnalysis {
   SparseMatrix Mass(const Eigen::VectorXd& x) const;
   SparseMatrix Damping(const Eigen::VectorXd& x) const;
   /// H(s) of the matrices as assembled, rows `outputs` and columns `inputs` (free indices).
+  /// Damping is that of C only: the modal ζ of ModalSetup (the state space's) is not in it.
   Eigen::MatrixXcd Receptance(std::complex<double> s, const std::vector<long>& outputs,
                               const std::vector<long>& inputs) const;
 };
