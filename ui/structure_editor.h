@@ -4,7 +4,7 @@
 // beam: elements, material, nodal masses, springs and supports).
 //
 // It edits a working copy of the project's "model" object. Every change validates the model at
-// once (the project parser on the project's header with this model, no studies), and the
+// once (ew::ParseProject on the project's header with this model, no studies), and the
 // parser's reason is shown beside the field it names; a valid edit is applied to the project,
 // which validates the whole project (every study's settings against the new model), when the
 // field is left (or with Apply, if auto-apply is off); what the whole project refuses is shown

@@ -35,6 +35,28 @@ void AddBlockMeshSetting(SettingsSchema& s) {
       .DefaultText("the model's mesh").Doc("block_with_hole only: the mesh of the study's structure");
 }
 
+void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* ny) {
+  const auto v = s.Optional("mesh");
+  if (!v) return;
+  if (p.model.kind != ModelKind::kBlockWithHole) v->Fail("no mesh (the model is not a block_with_hole)");
+  const Eigen::VectorXd m = v->Vector(2);
+  const int x = (int)m[0], y = (int)m[1];
+  if (m[0] != x || m[1] != y || x < 3 || y < 3 || x % 2 == 0 || y % 2 == 0)
+    v->Fail("[nx, ny] with odd integers >= 3");
+  *nx = x;
+  *ny = y;
+}
+
+model::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny) {
+  model::StructuralModel m = *p.model.structure;
+  if (nx) {
+    auto& spec = std::get<structure::BlockWithHoleSpec>(m.spec);
+    spec.nx = nx;
+    spec.ny = ny;
+  }
+  return m;
+}
+
 namespace {
 io::Json Pair(const cso::Interval& i) { return io::Json::array({i.lower, i.upper}); }
 }  // namespace
@@ -105,7 +127,7 @@ void AddPdssFamilySettings(SettingsSchema& s, const cso::PdssFamilyOptions& d, b
         .Ref("thesis A §3-3");
 }
 
-void ReadPdssFamily(const StudySettings& in, const io::StructuralModel& model,
+void ReadPdssFamily(const StudySettings& in, const model::StructuralModel& model,
                     const std::string& parameter, bool with_ordering, cso::PdssFamilyOptions& o) {
   if (in.Has("pdss.samples")) {
     const std::vector<double> x = in.Numbers("pdss.samples");

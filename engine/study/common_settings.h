@@ -1,4 +1,4 @@
-// Settings that several study types share, declared once for their schemas
+// Settings that the study types of parametric structures (pdss, cso, pareto, modal_sweep) share, declared once for their schemas
 // (study/settings_schema.h) and read once: the block's mesh, the CSO problem's bounds, weight,
 // frequency exchange, backend and seed (thesis A §2-5, Table 5-2), and the PDSS model of the
 // structure (thesis A ch. 4); and the names of the PDSS enums, which settings, tables and
@@ -46,8 +46,13 @@ E ValueOf(const EnumNames<E>& t, const std::string& name) {
   return t.front().first;
 }
 
-/// `mesh`: [nx, ny] of a block_with_hole (read by ReadBlockMesh).
+/// `mesh`: [nx, ny] of a block_with_hole (odd integers >= 3), declared and read: leaves *nx, *ny
+/// unchanged without it; rejected for other model kinds.
 void AddBlockMeshSetting(SettingsSchema& s);
+void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* ny);
+
+/// The project's structural model with the block's mesh set to nx × ny (nx = 0: unchanged).
+model::StructuralModel StructuralModelOnMesh(const io::Project& p, int nx, int ny);
 
 /// `bounds` {<parameter>, Kp, omega_c, omega_b}, `weight` {A, M}, `exchange` {w_min, w_max,
 /// initial_frequencies, max_exchange_rounds, hinf_tolerance}, `solver` and `seed`, with the
@@ -62,7 +67,7 @@ void AddPdssFamilySettings(SettingsSchema& s, const cso::PdssFamilyOptions& d, b
                            const std::string& samples_text = "", const std::string& modes_text = "");
 /// Reads the `pdss` block into `o`, which holds the defaults (samples are kept when not given);
 /// the samples and modes are checked on `model`.
-void ReadPdssFamily(const StudySettings& in, const io::StructuralModel& model,
+void ReadPdssFamily(const StudySettings& in, const model::StructuralModel& model,
                     const std::string& parameter, bool with_ordering, cso::PdssFamilyOptions& o);
 
 /// The backends a `solver` setting may name: "auto" and every backend of engine/optim.

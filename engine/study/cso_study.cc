@@ -26,7 +26,6 @@
 #include "pdss/sampling.h"
 #include "study/registry.h"
 #include "study/common_settings.h"
-#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -136,9 +135,9 @@ const SettingsSchema& Schema() {
 }
 
 CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   const StudySettings in(Schema(), s, &p.model);
   CsoSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);

@@ -7,7 +7,6 @@
 #include "modal/block_sweep.h"
 #include "study/registry.h"
 #include "study/common_settings.h"
-#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -37,9 +36,9 @@ const SettingsSchema& Schema() {
 }
 
 SweepSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (p.model.type != "block_with_hole")
+  if (p.model.kind != ModelKind::kBlockWithHole)
     throw InputError(s.path(), "a project whose model is a block_with_hole for a modal_sweep",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   const StudySettings in(Schema(), s, &p.model);
   SweepSettings w;
   w.from = in.Number("hy_from");

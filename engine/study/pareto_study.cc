@@ -43,7 +43,6 @@
 #include "pdss/sampling.h"
 #include "study/registry.h"
 #include "study/common_settings.h"
-#include "study/structural_settings.h"
 
 namespace ew {
 
@@ -204,14 +203,14 @@ const SettingsSchema& Schema() {
 }
 
 ParetoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.type != "lumped" && p.model.type != "block_with_hole"))
+  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
     throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a pareto study",
-                     "model type \"" + p.model.type + "\"");
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   const StudySettings in(Schema(), s, &p.model);
   ParetoSettings w;
   ReadBlockMesh(p, s, &w.nx, &w.ny);
   const io::StructuralModel model = StudyModel(p, w);
-  const bool block = p.model.type == "block_with_hole";
+  const bool block = p.model.kind == ModelKind::kBlockWithHole;
   w.parameter = in.Has("parameter") ? in.String("parameter") : block ? "Hy_percent" : "m";
   if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty())
     (s.Has("parameter") ? s.Required("parameter") : s).FailMessage("expected " + why);

@@ -117,7 +117,9 @@ TEST(SettingsSchema, EveryStudyTypesDefaultsPassItsOwnChecks) {
 TEST(SettingsReference, DocsSchemaMdIsUpToDate) {
   const std::string path = ew_test::SourcePath("/docs/schema.md");
   const std::string doc = io::ReadTextFile(path);
-  const SettingsReferenceUpdate u = UpdateSettingsReference(doc);
+  SettingsReferenceUpdate u = UpdateSettingsReference(doc);
+  // The test binary's own fixture type (study_registry_test.cc) is not an engine type.
+  std::erase(u.missing, "static_gain");
   EXPECT_TRUE(u.missing.empty()) << "study types without a settings block in docs/schema.md: " << u.missing.front();
   EXPECT_TRUE(u.unknown.empty()) << "blocks of unknown study types in docs/schema.md: " << u.unknown.front();
   EXPECT_TRUE(u.text == doc) << "docs/schema.md's settings reference is out of date: run `make docs`";

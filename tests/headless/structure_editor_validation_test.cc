@@ -30,7 +30,7 @@ TEST(StructureEditorValidation, AModelThatBreaksAStudyIsRefusedOnApplyWithThePro
   io::SetLumpedActuator(broken["model"], 1, false);  // what the editor's checkbox does
   std::string expected;
   try {
-    io::ParseProject(broken.dump(), "test");
+    ew::ParseProject(broken.dump(), "test");
   } catch (const std::exception& e) {
     expected = e.what();
   }
