@@ -11,6 +11,7 @@
 
 #include "lti/frequency_response.h"
 #include "lti/interconnect.h"
+#include "study/presentation.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -160,30 +161,6 @@ std::string FormatValue(const std::string& name, double v) {
   return buf;
 }
 
-// Poles (crosses) and transmission zeros (circles) of the channel in the complex plane.
-Figure PoleZeroMap(const Eigen::VectorXcd& poles, const Eigen::VectorXcd& zeros, const std::string& channel) {
-  Figure f;
-  f.name = "pzmap";
-  f.title = "Pole-zero map: " + channel;
-  Panel p;
-  p.x_label = "Real axis [rad/s]";
-  p.y_label = "Imaginary axis [rad/s]";
-  Series sp{"poles"}, sz{"zeros"};
-  sp.kind = sz.kind = SeriesKind::kMarkers;
-  sp.marker = MarkerShape::kCross;
-  sp.color = 0;
-  sz.color = 3;
-  for (long i = 0; i < poles.size(); ++i) { sp.x.push_back(poles[i].real()); sp.y.push_back(poles[i].imag()); }
-  for (long i = 0; i < zeros.size(); ++i) {
-    if (!std::isfinite(zeros[i].real()) || !std::isfinite(zeros[i].imag())) continue;
-    sz.x.push_back(zeros[i].real());
-    sz.y.push_back(zeros[i].imag());
-  }
-  p.series = {sp, sz};
-  f.panels.push_back(std::move(p));
-  return f;
-}
-
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   BodeSettings b = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   const lti::StateSpace& sys = p.model.System();
@@ -221,26 +198,16 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   Figure fig;
   fig.name = "bode";
   fig.title = "Bode diagram: " + channel;
-  Panel mag;
-  mag.y_label = "Magnitude [dB]";
-  mag.x_scale = AxisScale::kLog10;
-  mag.y_unit = AxisUnit::kDecibel;
-  mag.legend = false;
-  Panel ph = mag;
-  ph.y_label = "Phase [deg]";
-  ph.y_unit = AxisUnit::kDegree;
-  ph.x_label = "Frequency [rad/s]";
+  BodePanels bode = MakeBodePanels();
   if (!b.overlay) {
-    mag.series.push_back({channel, d.omega, d.magnitude_db});
-    mag.marker_lines.push_back({w_peak, "peak", 3});
-    ph.series = {{channel, d.omega, d.phase_deg}};
-    ph.marker_lines = mag.marker_lines;
+    bode.Add(channel, channel, d.omega, d.magnitude_db, d.phase_deg);
+    bode.Mark({w_peak, "peak", 3});
   } else {
     // One response per parameter value, each on its own adaptive grid (every value moves the
     // resonances), over the nominal model's frequency range.
     const OverlaySettings& ov = *b.overlay;
     fig.title += " for " + std::to_string(ov.values.size()) + " values of " + ov.parameter;
-    mag.legend = true;
+    bode.magnitude.legend = true;
     Table t;
     t.columns = {ov.parameter, "peak_gain_db", "peak_frequency_rad_s", "resonance_gain_db",
                  "resonance_frequency_rad_s", "first_flexible_mode_rad_s"};
@@ -269,11 +236,8 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
                         cell(flex)});
       if (std::isfinite(flex) && flex > best_mode) best_mode = flex, best_at = ov.values[i];
       const std::string label = FormatValue(ov.parameter, ov.values[i]);
-      Series sm{label, di.omega, di.magnitude_db}, sp{label, di.omega, di.phase_deg};
       // The palette has 10 colours: from the 11th response on, dashed lines tell them apart.
-      if (i >= 10) sm.style = sp.style = LineStyle::kDashed;
-      mag.series.push_back(std::move(sm));
-      ph.series.push_back(std::move(sp));
+      bode.Add(label, label, di.omega, di.magnitude_db, di.phase_deg, i >= 10 ? LineStyle::kDashed : LineStyle::kSolid);
     }
     r.tables.emplace_back("overlay", std::move(t));
     r.Set("overlay_count", (double)ov.values.size());
@@ -282,9 +246,14 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
       r.Set("overlay_max_flexible_mode_at", best_at);
     }
   }
-  fig.panels = {std::move(mag), std::move(ph)};
+  fig.panels = std::move(bode).Take();
   r.figures.push_back(std::move(fig));
-  r.figures.push_back(PoleZeroMap(lti::Poles(sys), lti::TransmissionZeros(sys.Channel(b.output, b.input)), channel));
+  // Poles (crosses) and transmission zeros (circles) of the channel in the complex plane.
+  Figure pz;
+  pz.name = "pzmap";
+  pz.title = "Pole-zero map: " + channel;
+  pz.panels.push_back(PoleZeroMap(lti::Poles(sys), lti::TransmissionZeros(sys.Channel(b.output, b.input))));
+  r.figures.push_back(std::move(pz));
   control.Report(1.0, "done");
   return r;
 }

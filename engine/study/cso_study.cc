@@ -24,6 +24,7 @@
 #include "lti/loop.h"
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
+#include "study/presentation.h"
 #include "study/registry.h"
 #include "study/common_settings.h"
 #include "study/structural_settings.h"
@@ -222,28 +223,18 @@ CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
   return w;
 }
 
-// |Wp S(jω)| and the Bode data of L at a design, on a log grid.
+// |S|, 1/|Wp|, |Wp S| and the Bode data of L at a design, on a log grid.
 struct Curves {
-  std::vector<double> w, wps, inv_wp, l_mag_db, l_phase_deg;
+  LoopCurves loop;
+  std::vector<double> l_phase_deg;
 };
 
 Curves CurvesAt(const cso::PlantFamily& f, const cso::DesignPoint& d, const cso::CsoOptions& o) {
-  Curves c;
   const lti::LeadRollOffController C(d.kp, d.omega_c);
-  const lti::PerformanceWeight W(d.omega_b, o.A, o.M);
   const lti::StateSpace G = f.plant(d.p);
   const lti::OneDofLoop lp = lti::MakeOneDofLoop(G, C.ToStateSpace());
-  c.w = lti::AdaptiveFrequencyGrid(lp.L, 0.1, 1000.0, 400);
-  const lti::FrequencyResponseEvaluator ev(G);
-  for (double w : c.w) {
-    const std::complex<double> g = ev.Evaluate(w)(0, 0), l = g * C.Response(w);
-    const std::complex<double> s = 1.0 / (1.0 + l);
-    c.wps.push_back(std::abs(W.Response(w) * s));
-    c.inv_wp.push_back(1.0 / std::abs(W.Response(w)));
-    c.l_mag_db.push_back(20.0 * std::log10(std::abs(l)));
-  }
-  c.l_phase_deg = lti::Bode(lp.L, 0, 0, c.w).phase_deg;
-  return c;
+  const std::vector<double> w = lti::AdaptiveFrequencyGrid(lp.L, 0.1, 1000.0, 400);
+  return {LoopCurvesOnGrid(G, C, lti::PerformanceWeight(d.omega_b, o.A, o.M), w), lti::Bode(lp.L, 0, 0, w).phase_deg};
 }
 
 // What identifies the model for the result (RunStudy's cache adds the settings): the model's JSON
@@ -407,39 +398,26 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     Figure fig;
     fig.name = "sensitivity";
     fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
-    Panel pn;
+    Panel pn = LogFrequencyPanel("|Wp S|", AxisUnit::kPlain, AxisScale::kLog10);
     pn.x_label = "frequency [rad/s]";
-    pn.y_label = "|Wp S|";
-    pn.x_scale = AxisScale::kLog10;
-    pn.y_scale = AxisScale::kLog10;
     std::vector<Curves> curves;
     for (const auto& d : done) {
       curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
-      pn.series.push_back({d.method->name, curves.back().w, curves.back().wps});
+      pn.series.push_back({d.method->name, curves.back().loop.w, curves.back().loop.wps});
     }
-    Series one{"bound 1", {curves[0].w.front(), curves[0].w.back()}, {1.0, 1.0}};
-    one.style = LineStyle::kDashed;
-    pn.series.push_back(one);
+    const std::vector<double>& w0 = curves[0].loop.w;
+    pn.series.push_back(HorizontalLine("bound 1", w0.front(), w0.back(), 1.0, 2.0f));
     fig.panels.push_back(std::move(pn));
     r.figures.push_back(std::move(fig));
 
-    // Bode of L = CG at the first optimum with its headline crossovers.
+    // Bode of L = CG at the first optimum.
     const Curves& c = curves[0];
     Figure bode;
     bode.name = "open_loop";
     bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
-    Panel mag;
-    mag.y_label = "|L| [dB]";
-    mag.y_unit = AxisUnit::kDecibel;
-    mag.x_scale = AxisScale::kLog10;
-    mag.legend = false;
-    mag.series.push_back({"|L|", c.w, c.l_mag_db});
-    Panel ph = mag;
-    ph.series = {{"arg L", c.w, c.l_phase_deg}};
-    ph.y_label = "arg L [deg]";
-    ph.y_unit = AxisUnit::kDegree;
-    ph.x_label = "frequency [rad/s]";
-    bode.panels = {std::move(mag), std::move(ph)};
+    BodePanels bp = MakeBodePanels({"|L| [dB]", "arg L [deg]", "frequency [rad/s]"});
+    bp.Add("|L|", "arg L", c.loop.w, c.loop.l_mag_db, c.l_phase_deg);
+    bode.panels = std::move(bp).Take();
     r.figures.push_back(std::move(bode));
   }
   // Nested line-search histories (thesis A figures 5-5, 5-6).

@@ -12,7 +12,8 @@ enum class AxisScale { kLinear, kLog10 };
 /// How tick labels are written: plain numbers, decibels or degrees (degree axes tick at
 /// multiples of 15/30/45/90/180 where that fits).
 enum class AxisUnit { kPlain, kDecibel, kDegree };
-enum class SeriesKind { kLine, kMarkers, kLineMarkers };
+/// kBars: one bar per point from 0 (the axis bottom on a log axis) to y, 0.8 x-units wide.
+enum class SeriesKind { kLine, kMarkers, kLineMarkers, kBars };
 enum class LineStyle { kSolid, kDashed, kDotted };
 /// Marker of kMarkers / kLineMarkers series (a pole–zero map draws poles as crosses, zeros as
 /// circles).
@@ -43,6 +44,24 @@ struct ShadedRegion {
   int color = -1;
 };
 
+/// A matrix drawn as coloured cells: cell (i, j) spans x in [j + 0.5, j + 1.5] and y in
+/// [rows − i − 0.5, rows − i + 0.5] (row 1 at the top), coloured by its value on [scale_min,
+/// scale_max] (a viridis-like map; values outside are clamped) and, where the cell is large
+/// enough, labelled with the value.
+struct HeatMap {
+  long rows = 0, cols = 0;
+  std::vector<double> values;  // rows × cols, row by row
+  double scale_min = 0.0, scale_max = 1.0;
+  bool show_values = true;
+  double At(long i, long j) const { return values[i * cols + j]; }
+};
+
+/// A labelled tick (a matrix row or column, a bar) instead of the automatic numeric ones.
+struct AxisTick {
+  double value = 0.0;
+  std::string label;
+};
+
 struct Panel {
   std::string title;
   std::string x_label, y_label;
@@ -58,6 +77,8 @@ struct Panel {
   /// One data unit spans as many pixels on x as on y (drawings of a structure); the axis range
   /// that is too short for the panel's shape is widened about its centre. Linear axes only.
   bool equal_aspect = false;
+  std::vector<AxisTick> x_ticks, y_ticks;  // empty: automatic ticks
+  std::optional<HeatMap> heat_map;         // drawn below the series
 };
 
 struct Figure {

@@ -13,6 +13,7 @@
 #include "lti/loop.h"
 #include "lti/time_response.h"
 #include "lti/tunable.h"
+#include "study/presentation.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -92,21 +93,6 @@ std::string Format(const char* fmt, double a, double b) {
   return buf;
 }
 
-Panel LogFrequencyPanel(const std::string& y_label, AxisUnit unit) {
-  Panel p;
-  p.y_label = y_label;
-  p.x_scale = AxisScale::kLog10;
-  p.y_unit = unit;
-  return p;
-}
-
-Series HorizontalLine(const std::string& label, double x0, double x1, double y) {
-  Series s{label, {x0, x1}, {y, y}};
-  s.style = LineStyle::kDashed;
-  s.width = 1.0f;
-  return s;
-}
-
 Figure OpenLoopFigure(const lti::StateSpace& L, const lti::MarginsResult& mg, double w_min,
                       double w_max) {
   std::vector<double> w = lti::AdaptiveFrequencyGrid(L, w_min, w_max, kBodePoints);
@@ -114,26 +100,19 @@ Figure OpenLoopFigure(const lti::StateSpace& L, const lti::MarginsResult& mg, do
   Figure fig;
   fig.name = "open_loop";
   fig.title = "Open loop L = G C";
-  Panel mag = LogFrequencyPanel("Magnitude [dB]", AxisUnit::kDecibel);
-  mag.series.push_back({"L", d.omega, d.magnitude_db});
-  mag.series.push_back(HorizontalLine("0 dB", w.front(), w.back(), 0.0));
+  BodePanels bode = MakeBodePanels({.legend = true});  // the magnitude legend names the crossovers
+  bode.Add("L", "L", d.omega, d.magnitude_db, d.phase_deg);
+  bode.magnitude.series.push_back(HorizontalLine("0 dB", w.front(), w.back(), 0.0));
   for (const auto& c : mg.gain_crossovers)
-    mag.marker_lines.push_back(
-        {c.omega, Format("PM %.1f deg at %.3g rad/s", c.phase_margin_deg, c.omega), 2});
+    bode.Mark({c.omega, Format("PM %.1f deg at %.3g rad/s", c.phase_margin_deg, c.omega), 2});
   for (const auto& c : mg.phase_crossovers)
-    mag.marker_lines.push_back(
-        {c.omega, Format("GM %.1f dB at %.3g rad/s", c.gain_margin_db, c.omega), 3});
-  Panel ph = LogFrequencyPanel("Phase [deg]", AxisUnit::kDegree);
-  ph.series.push_back({"L", d.omega, d.phase_deg});
+    bode.Mark({c.omega, Format("GM %.1f dB at %.3g rad/s", c.gain_margin_db, c.omega), 3});
   // −180° modulo 360°: the level nearest to the low-frequency phase (the unwrapped phase starts
   // there), so that the reference line lies inside the plotted range.
   const double ref = d.phase_deg.front();
   const double minus180 = -180.0 + 360.0 * std::round((ref + 180.0) / 360.0);
-  ph.series.push_back(HorizontalLine("-180 deg", w.front(), w.back(), minus180));
-  ph.x_label = "Frequency [rad/s]";
-  ph.marker_lines = mag.marker_lines;
-  ph.legend = false;  // the magnitude panel's legend names the crossovers
-  fig.panels = {std::move(mag), std::move(ph)};
+  bode.phase.series.push_back(HorizontalLine("-180 deg", w.front(), w.back(), minus180));
+  fig.panels = std::move(bode).Take();
   return fig;
 }
 
@@ -146,24 +125,9 @@ Figure SensitivityFigure(const lti::OneDofLoop& lp, const lti::StateSpace& W,
   Figure fig;
   fig.name = "sensitivity";
   fig.title = "Sensitivity S and the bound 1/|Wp| (thesis A figure 5-7)";
-  Panel top = LogFrequencyPanel("Magnitude [dB]", AxisUnit::kDecibel);
-  top.series.push_back({"|S|", s.omega, s.magnitude_db});
-  std::vector<double> bound(wp.magnitude_db.size());
-  for (size_t i = 0; i < bound.size(); ++i) bound[i] = -wp.magnitude_db[i];
-  Series b{"1/|Wp|", wp.omega, bound};
-  b.style = LineStyle::kDashed;
-  top.series.push_back(std::move(b));
-  Panel bottom = LogFrequencyPanel("Magnitude [dB]", AxisUnit::kDecibel);
-  bottom.series.push_back({"|Wp S|", ws.omega, ws.magnitude_db});
-  bottom.series.push_back(HorizontalLine("0 dB (|Wp S| = 1)", w.front(), w.back(), 0.0));
-  bottom.x_label = "Frequency [rad/s]";
-  if (std::isfinite(wps.peak_frequency)) {
-    const MarkerLine peak{wps.peak_frequency,
-                          Format("||Wp S|| = %.4f at %.3g rad/s", wps.norm, wps.peak_frequency), 3};
-    top.marker_lines.push_back(peak);
-    bottom.marker_lines.push_back(peak);
-  }
-  fig.panels = {std::move(top), std::move(bottom)};
+  MarkerLine peak{wps.peak_frequency, Format("||Wp S|| = %.4f at %.3g rad/s", wps.norm, wps.peak_frequency), 3};
+  fig.panels = SensitivityPanelsDb(w, s.magnitude_db, wp.magnitude_db, ws.magnitude_db,
+                                   std::isfinite(wps.peak_frequency) ? &peak : nullptr);
   return fig;
 }
 

@@ -41,6 +41,7 @@
 #include "lti/time_response.h"
 #include "lti/tunable.h"
 #include "pdss/sampling.h"
+#include "study/presentation.h"
 #include "study/registry.h"
 #include "study/common_settings.h"
 #include "study/structural_settings.h"
@@ -324,22 +325,11 @@ std::string ModelKey(const io::Project& p, const StudySpec& spec) {
   return m.dump();
 }
 
-// |S| and 1/|Wp| of one loop on an adaptive grid (figure 6-15).
-struct SensitivityCurve {
-  std::vector<double> w, s, inv_wp;
-};
-SensitivityCurve SensitivityOf(const lti::StateSpace& g, const lti::LeadRollOffController& c,
-                               const lti::PerformanceWeight& wp, double w_min, double w_max) {
-  SensitivityCurve out;
+// |S| and 1/|Wp| of one loop on an adaptive grid of L (figure 6-15).
+LoopCurves SensitivityOf(const lti::StateSpace& g, const lti::LeadRollOffController& c,
+                         const lti::PerformanceWeight& wp, double w_min, double w_max) {
   const lti::OneDofLoop lp = lti::MakeOneDofLoop(g, c.ToStateSpace());
-  out.w = lti::AdaptiveFrequencyGrid(lp.L, w_min, w_max, 600);
-  const lti::FrequencyResponseEvaluator ev(g);
-  for (double w : out.w) {
-    const std::complex<double> l = ev.Evaluate(w)(0, 0) * c.Response(w);
-    out.s.push_back(std::abs(1.0 / (1.0 + l)));
-    out.inv_wp.push_back(1.0 / std::abs(wp.Response(w)));
-  }
-  return out;
+  return LoopCurvesOnGrid(g, c, wp, lti::AdaptiveFrequencyGrid(lp.L, w_min, w_max, 600));
 }
 
 void InspectOptimum(const cso::PlantFamily& family, const cso::ParetoPoint& pt, const cso::CsoOptions& o,
@@ -357,44 +347,19 @@ void InspectOptimum(const cso::PlantFamily& family, const cso::ParetoPoint& pt, 
   Figure bode;
   bode.name = "optimum_loop";
   bode.title = "Loop transfer L = CG" + at;
-  Panel mag;
-  mag.y_label = "|L| [dB]";
-  mag.y_unit = AxisUnit::kDecibel;
-  mag.x_scale = AxisScale::kLog10;
-  mag.series.push_back({"|L|", w, bl.magnitude_db});
-  Panel ph = mag;
-  ph.series = {{"arg L", w, bl.phase_deg}};
-  ph.y_label = "arg L [deg]";
-  ph.y_unit = AxisUnit::kDegree;
-  ph.x_label = "frequency [rad/s]";
+  BodePanels bp = MakeBodePanels({"|L| [dB]", "arg L [deg]", "frequency [rad/s]"});
+  bp.Add("|L|", "arg L", w, bl.magnitude_db, bl.phase_deg);
   for (const auto& c : a.margins.gain_crossovers)
-    mag.marker_lines.push_back({c.omega, "", 2, "PM " + optim::FormatNumber(std::round(c.phase_margin_deg * 10) / 10)});
+    bp.Mark({c.omega, "", 2, "PM " + optim::FormatNumber(std::round(c.phase_margin_deg * 10) / 10)}, true, false);
   for (const auto& c : a.margins.phase_crossovers)
-    ph.marker_lines.push_back({c.omega, "", 3, "GM " + optim::FormatNumber(std::round(c.gain_margin_db * 10) / 10)});
-  mag.legend = ph.legend = false;
-  bode.panels = {std::move(mag), std::move(ph)};
+    bp.Mark({c.omega, "", 3, "GM " + optim::FormatNumber(std::round(c.gain_margin_db * 10) / 10)}, false, true);
+  bode.panels = std::move(bp).Take();
   r.figures.push_back(std::move(bode));
 
   Figure sens;
   sens.name = "optimum_sensitivity";
   sens.title = "Sensitivity" + at + ": ||Wp S||inf = " + optim::FormatNumber(a.wps.norm);
-  Panel sp;
-  sp.x_label = "frequency [rad/s]";
-  sp.y_label = "magnitude";
-  sp.x_scale = AxisScale::kLog10;
-  sp.y_scale = AxisScale::kLog10;
-  Series s{"|S|", w, {}}, b{"1/|Wp|", w, {}}, ws{"|Wp S|", w, {}};
-  const lti::FrequencyResponseEvaluator ev(g);
-  for (double x : w) {
-    const std::complex<double> sv = 1.0 / (1.0 + ev.Evaluate(x)(0, 0) * C.Response(x));
-    s.y.push_back(std::abs(sv));
-    b.y.push_back(1.0 / std::abs(Wp.Response(x)));
-    ws.y.push_back(std::abs(Wp.Response(x) * sv));
-  }
-  b.style = LineStyle::kDashed;
-  ws.style = LineStyle::kDotted;
-  sp.series = {std::move(s), std::move(b), std::move(ws)};
-  sens.panels.push_back(std::move(sp));
+  sens.panels.push_back(SensitivityPanel(LoopCurvesOnGrid(g, C, Wp, w), "frequency [rad/s]", "magnitude"));
   r.figures.push_back(std::move(sens));
 
   // About 40 closed-loop time constants 1/ωb.
@@ -757,17 +722,14 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
     std::snprintf(head, sizeof head, "One controller (Kp = %.4g, omega_c = %.4g rad/s) on several structures: "
                   "|S| and the bound 1/|Wp| (omega_b = %.5g rad/s)", w_fixed.kp, w_fixed.omega_c, w_fixed.omega_b);
     sf.title = head;
-    Panel sp;
+    Panel sp = LogFrequencyPanel("|S|", AxisUnit::kPlain, AxisScale::kLog10);
     sp.x_label = "frequency [rad/s]";
-    sp.y_label = "|S|";
-    sp.x_scale = AxisScale::kLog10;
-    sp.y_scale = AxisScale::kLog10;
     std::vector<double> bw, bv;
     for (double v : w_fixed.values) {
       const cso::DesignPoint d{v, w_fixed.kp, w_fixed.omega_c, w_fixed.omega_b};
       const cso::CsoCheck c = cso::CheckDesign(fronts[0].family, d, o.A, o.M);
       if (c.evaluated) r.Set("fixed_hinf_" + Tag(v), c.hinf_norm);
-      const SensitivityCurve sc = SensitivityOf(fronts[0].family.plant(v), C, Wp, 1e2, 1e6);
+      const LoopCurves sc = SensitivityOf(fronts[0].family.plant(v), C, Wp, 1e2, 1e6);
       sp.series.push_back({"m = " + optim::FormatNumber(std::round(mass(v) * 10) / 10) + " kg (" +
                                w.parameter + " = " + Tag(v) + "), ||Wp S|| = " +
                                (c.evaluated ? optim::FormatNumber(std::round(c.hinf_norm * 1e4) / 1e4) : "-"),
