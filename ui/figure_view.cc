@@ -65,6 +65,24 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
     if (p.y_limits) plot::SetupAxisLimits(plot::Axis::kY, p.y_limits->first, p.y_limits->second);
     if (state && fig.link_x) plot::SetupLinkX(state->link_x);
     if (state && state->fit) plot::SetupFit();
+    for (const auto* t : {&p.x_ticks, &p.y_ticks}) {
+      if (t->empty()) continue;
+      std::vector<double> values;
+      std::vector<std::string> labels;
+      for (const AxisTick& a : *t) {
+        values.push_back(a.value);
+        labels.push_back(a.label);
+      }
+      plot::SetupAxisTicks(t == &p.x_ticks ? plot::Axis::kX : plot::Axis::kY, values.data(), labels.data(),
+                           (int)values.size());
+    }
+    if (p.heat_map) {
+      const HeatMap& h = *p.heat_map;
+      const bool complete = h.rows >= 0 && h.cols >= 0 && h.values.size() == size_t(h.rows * h.cols);
+      if (complete)
+        plot::PlotHeatmap("##heatmap", h.values.data(), (int)h.rows, (int)h.cols, h.scale_min, h.scale_max,
+                          h.show_values);
+    }
     for (const ShadedRegion& r : p.regions) {
       plot::ItemSpec spec;
       spec.color = r.color;
@@ -76,7 +94,9 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
       spec.line_width = s.width;
       spec.style = ToStyle(s.style);
       int count = (int)std::min(s.x.size(), s.y.size());
-      if (s.kind == SeriesKind::kMarkers) {
+      if (s.kind == SeriesKind::kBars) {
+        plot::PlotBars(s.label.c_str(), s.x.data(), s.y.data(), count, 0.8, spec);
+      } else if (s.kind == SeriesKind::kMarkers) {
         spec.marker = ToMarker(s.marker);
         spec.marker_size = s.marker == MarkerShape::kCross ? 5.0f : 4.0f;
         plot::PlotScatter(s.label.c_str(), s.x.data(), s.y.data(), count, spec);

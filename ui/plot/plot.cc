@@ -22,7 +22,7 @@ constexpr ImU32 kPalette[] = {
     IM_COL32(23, 190, 207, 255)};
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
-enum class ItemKind { kLine, kScatter, kShaded, kVLines };
+enum class ItemKind { kLine, kScatter, kShaded, kVLines, kBars, kHeatmap };
 
 struct Item {
   ItemKind kind;
@@ -35,6 +35,10 @@ struct Item {
   ItemSpec spec;
   ImU32 color = 0;
   std::vector<std::string> notes;  // kVLines: text beside each line's top
+  double bar_width = 0.8;          // kBars
+  int rows = 0, cols = 0;          // kHeatmap: y holds rows × cols values
+  double scale_min = 0.0, scale_max = 1.0;
+  bool show_values = false;
 };
 
 struct AxisState {
@@ -68,6 +72,8 @@ struct Current {
   bool equal_aspect = false;
   std::vector<Item> items;
   int next_color = 0;
+  bool custom_ticks[2] = {false, false};
+  std::vector<Tick> ticks[2];
 };
 
 Current g;
@@ -327,6 +333,24 @@ void SetupLinkX(double* range2) { g.link_x = range2; }
 void SetupFit() { g.fit = true; }
 void SetupLegend(bool show) { g.legend = show; }
 void SetupEqualAspect() { g.equal_aspect = true; }
+void SetupAxisTicks(Axis axis, const double* values, const std::string* labels, int n) {
+  IM_ASSERT(g.active && "plot::SetupAxisTicks must be called between BeginPlot and EndPlot");
+  const int a = axis == Axis::kX ? 0 : 1;
+  g.custom_ticks[a] = true;
+  g.ticks[a].clear();
+  for (int i = 0; i < n; ++i) g.ticks[a].push_back({values[i], true, labels[i]});
+}
+
+ImU32 HeatmapColor(double t) {
+  // viridis at t = 0, 0.25, 0.5, 0.75, 1
+  static const float kStops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) : 0.0;
+  const int k = std::min(3, (int)(t * 4));
+  const float f = (float)(t * 4 - k);
+  float c[3];
+  for (int i = 0; i < 3; ++i) c[i] = kStops[k][i] + f * (kStops[k + 1][i] - kStops[k][i]);
+  return IM_COL32((int)(c[0] + 0.5f), (int)(c[1] + 0.5f), (int)(c[2] + 0.5f), 255);
+}
 
 static void AddItem(ItemKind kind, const char* label, const double* x, const double* y,
                     const double* y2, int n, const ItemSpec& spec) {
@@ -359,6 +383,22 @@ void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec
   if (notes) g.items.back().notes.assign(notes, notes + std::max(0, n));
 }
 
+void PlotBars(const char* label, const double* xs, const double* ys, int n, double width,
+              const ItemSpec& spec) {
+  AddItem(ItemKind::kBars, label, xs, ys, nullptr, n, spec);
+  g.items.back().bar_width = width;
+}
+void PlotHeatmap(const char* label, const double* values, int rows, int cols, double scale_min,
+                 double scale_max, bool show_values) {
+  AddItem(ItemKind::kHeatmap, label, nullptr, values, nullptr, 0, {});
+  Item& it = g.items.back();
+  it.rows = std::max(0, rows);
+  it.cols = std::max(0, cols);
+  it.scale_min = scale_min;
+  it.scale_max = scale_max;
+  it.show_values = show_values;
+}
+
 void EndPlot() {
   IM_ASSERT(g.active && "plot::EndPlot without a successful plot::BeginPlot");
   g.active = false;
@@ -378,6 +418,22 @@ void EndPlot() {
     bool lines_only_x = true;
     for (const Item& it : g.items) {
       if (st.hidden[it.label]) continue;
+      if (it.kind == ItemKind::kHeatmap && it.rows > 0 && it.cols > 0) {
+        ex.Add(0.5, ax.scale);
+        ex.Add(it.cols + 0.5, ax.scale);
+        ey.Add(0.5, ay.scale);
+        ey.Add(it.rows + 0.5, ay.scale);
+        lines_only_x = false;
+        continue;
+      }
+      if (it.kind == ItemKind::kBars) {
+        lines_only_x = false;
+        if (ay.scale == Scale::kLinear && it.n > 0) ey.Add(0.0, ay.scale);
+        for (int i = 0; i < it.n; ++i) {
+          ex.Add(it.x[i] - 0.5 * it.bar_width, ax.scale);
+          ex.Add(it.x[i] + 0.5 * it.bar_width, ax.scale);
+        }
+      }
       for (int i = 0; i < it.n; ++i) {
         ex.Add(it.x[i], ax.scale);
         if (it.kind == ItemKind::kVLines) continue;
@@ -408,13 +464,21 @@ void EndPlot() {
   const bool show_title = !(g.flags & kPlotFlags_NoTitle) && !g.title.empty();
   float top = g.frame.Min.y + (show_title ? font * 1.5f : font * 0.6f);
   float bottom = g.frame.Max.y - font * 1.5f - (ax.label.empty() ? 0.0f : font * 1.3f);
-  std::vector<Tick> yt = ComputeTicks(st.y_min, st.y_max, ay.scale, ay.unit, std::max(10.0f, bottom - top));
+  auto ticks = [&](int a, double min, double max, float pixels) {
+    const AxisState& as = g.axis[a];
+    return g.custom_ticks[a] ? g.ticks[a] : ComputeTicks(min, max, as.scale, as.unit, pixels);
+  };
+  std::vector<Tick> yt = ticks(1, st.y_min, st.y_max, std::max(10.0f, bottom - top));
   // A common minimum width keeps the data areas of stacked panels aligned.
   float ylab_w = ImGui::CalcTextSize("-0000").x;
   for (const Tick& t : yt)
     if (!t.label.empty()) ylab_w = std::max(ylab_w, ImGui::CalcTextSize(t.label.c_str()).x);
   float left = g.frame.Min.x + ylab_w + font * 0.8f + (ay.label.empty() ? 0.0f : font * 1.4f);
   float right = g.frame.Max.x - font * 1.9f;  // room for half of the last x tick label
+  bool heatmap = false;
+  for (const Item& it : g.items) heatmap |= it.kind == ItemKind::kHeatmap;
+  const float colorbar_w = font * 0.9f;
+  if (heatmap) right -= colorbar_w + ImGui::CalcTextSize("-0.000").x + font * 0.6f;
   ImRect area(ImVec2(left, top), ImVec2(std::max(left + 10, right), std::max(top + 10, bottom)));
   if (g.equal_aspect && ax.scale == Scale::kLinear && ay.scale == Scale::kLinear) {
     const double ux = (st.x_max - st.x_min) / area.GetWidth(), uy = (st.y_max - st.y_min) / area.GetHeight();
@@ -422,7 +486,7 @@ void EndPlot() {
       const double c = 0.5 * (st.y_min + st.y_max), half = 0.5 * ux * area.GetHeight();
       st.y_min = c - half;
       st.y_max = c + half;
-      yt = ComputeTicks(st.y_min, st.y_max, ay.scale, ay.unit, area.GetHeight());
+      yt = ticks(1, st.y_min, st.y_max, area.GetHeight());
     } else if (uy > ux) {
       const double c = 0.5 * (st.x_min + st.x_max), half = 0.5 * uy * area.GetWidth();
       st.x_min = c - half;
@@ -497,7 +561,7 @@ void EndPlot() {
   const ImU32 col_text = IM_COL32(20, 20, 20, 255);
   const ImU32 col_axis = IM_COL32(60, 60, 60, 255);
   dl->AddRectFilled(area.Min, area.Max, col_bg);
-  std::vector<Tick> xt = ComputeTicks(st.x_min, st.x_max, ax.scale, ax.unit, area.GetWidth());
+  std::vector<Tick> xt = ticks(0, st.x_min, st.x_max, area.GetWidth());
   for (const Tick& t : xt) {
     float px = info.DataToPixel(t.value, st.y_min).x;
     if (px < area.Min.x - 0.5f || px > area.Max.x + 0.5f) continue;
@@ -571,6 +635,35 @@ void EndPlot() {
           }
         }
         break;
+      case ItemKind::kBars:
+        for (int i = 0; i < it.n; ++i) {
+          if (!Usable(it.x[i], ax.scale) || !Usable(it.y[i], ay.scale)) continue;
+          const double base = ay.scale == Scale::kLog10 ? st.y_min : 0.0;
+          ImVec2 a = info.DataToPixel(it.x[i] - 0.5 * it.bar_width, base);
+          ImVec2 b = info.DataToPixel(it.x[i] + 0.5 * it.bar_width, it.y[i]);
+          dl->AddRectFilled(ImMin(a, b), ImMax(a, b), it.color);
+        }
+        break;
+      case ItemKind::kHeatmap: {
+        const double span = it.scale_max - it.scale_min;
+        for (int i = 0; i < it.rows; ++i)
+          for (int j = 0; j < it.cols; ++j) {
+            const double v = it.y[(size_t)i * it.cols + j];
+            const ImVec2 a = info.DataToPixel(j + 0.5, it.rows - i - 0.5);
+            const ImVec2 b = info.DataToPixel(j + 1.5, it.rows - i + 0.5);
+            const double t = span > 0 ? (v - it.scale_min) / span : 0.0;
+            dl->AddRectFilled(ImMin(a, b), ImMax(a, b), std::isfinite(v) ? HeatmapColor(t) : IM_COL32(200, 200, 200, 255));
+            if (!it.show_values || !std::isfinite(v)) continue;
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.2f", v);
+            const ImVec2 ts = ImGui::CalcTextSize(buf);
+            if (ts.x + 4 > std::fabs(b.x - a.x) || ts.y + 2 > std::fabs(b.y - a.y)) continue;
+            const ImVec2 c((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+            dl->AddText(ImVec2(c.x - ts.x * 0.5f, c.y - ts.y * 0.5f),
+                        t > 0.6 ? IM_COL32(20, 20, 20, 255) : IM_COL32(255, 255, 255, 255), buf);
+          }
+        break;
+      }
       case ItemKind::kLine:
       case ItemKind::kScatter: {
         if (it.kind == ItemKind::kLine) {
@@ -619,6 +712,24 @@ void EndPlot() {
   }
   dl->PopClipRect();
   dl->AddRect(area.Min, area.Max, col_axis);
+  for (const Item& it : g.items) {
+    if (it.kind != ItemKind::kHeatmap) continue;
+    // Colour bar: the scale from scale_min (bottom) to scale_max (top), its ends labelled.
+    const float x0 = area.Max.x + font * 0.5f, x1 = x0 + colorbar_w;
+    constexpr int kSteps = 32;
+    for (int k = 0; k < kSteps; ++k) {
+      const float y0 = area.Max.y - (area.Max.y - area.Min.y) * (k + 1) / kSteps;
+      const float y1 = area.Max.y - (area.Max.y - area.Min.y) * k / kSteps;
+      dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y1), HeatmapColor((k + 0.5) / kSteps));
+    }
+    dl->AddRect(ImVec2(x0, area.Min.y), ImVec2(x1, area.Max.y), col_axis);
+    char lo[32], hi[32];
+    std::snprintf(lo, sizeof lo, "%.3g", it.scale_min);
+    std::snprintf(hi, sizeof hi, "%.3g", it.scale_max);
+    dl->AddText(ImVec2(x1 + 3.0f, area.Max.y - font), col_text, lo);
+    dl->AddText(ImVec2(x1 + 3.0f, area.Min.y), col_text, hi);
+    break;
+  }
 
   // ---- legend (top right, inside); click an entry to hide/show its item ----
   if (g.legend && !(g.flags & kPlotFlags_NoLegend)) {
@@ -639,7 +750,10 @@ void EndPlot() {
         float y = bmin.y + pad + row * (k + 0.5f);
         ImVec2 a(bmin.x + pad, y), b(bmin.x + pad + swatch, y);
         ImU32 c = hidden ? IM_COL32(180, 180, 180, 255) : it->color;
-        if (it->kind == ItemKind::kShaded) {
+        if (it->kind == ItemKind::kBars || it->kind == ItemKind::kHeatmap) {
+          dl->AddRectFilled(ImVec2(a.x, y - row * 0.3f), ImVec2(b.x, y + row * 0.3f),
+                            it->kind == ItemKind::kHeatmap ? HeatmapColor(0.5) : c);
+        } else if (it->kind == ItemKind::kShaded) {
           dl->AddRectFilled(ImVec2(a.x, y - row * 0.3f), ImVec2(b.x, y + row * 0.3f),
                             (c & 0x00FFFFFFu) | ((ImU32)(it->spec.fill_alpha * 255) << 24));
         } else if (it->kind == ItemKind::kScatter) {

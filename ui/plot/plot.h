@@ -69,6 +69,10 @@ void SetupLegend(bool show);
 /// too short for the data area's shape is widened about its centre. Linear axes only.
 void SetupEqualAspect();
 
+/// Labelled ticks at the given values instead of the automatic ones (matrix rows and columns,
+/// bar labels); the labels are copied.
+void SetupAxisTicks(Axis axis, const double* values, const std::string* labels, int n);
+
 void PlotLine(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec = {});
 void PlotScatter(const char* label, const double* xs, const double* ys, int n, const ItemSpec& spec = {});
 /// Shaded band between y_low and y_high along xs.
@@ -79,6 +83,18 @@ void PlotShaded(const char* label, const double* xs, const double* y_low, const 
 /// (empty ones are skipped; notes that would overlap are moved up a row).
 void PlotVLines(const char* label, const double* xs, int n, const ItemSpec& spec = {},
                 const std::string* notes = nullptr);
+/// Bars from 0 (the axis bottom on a log axis) to ys at xs, `width` x-units wide.
+void PlotBars(const char* label, const double* xs, const double* ys, int n, double width = 0.8,
+              const ItemSpec& spec = {});
+/// A rows × cols matrix (`values` row by row) as coloured cells: cell (i, j) spans x in
+/// [j + 0.5, j + 1.5] and y in [rows − i − 0.5, rows − i + 0.5] (row 1 at the top), coloured by
+/// HeatmapColor over [scale_min, scale_max]; with `show_values`, its value is written in the
+/// cell where it fits. A colour bar with the scale's ends is drawn at the data area's right.
+void PlotHeatmap(const char* label, const double* values, int rows, int cols, double scale_min,
+                 double scale_max, bool show_values = true);
+/// The heat-map colour of t in [0, 1] (clamped): dark blue through green to yellow, a
+/// piecewise-linear approximation of matplotlib's viridis (readable in grey scale too).
+ImU32 HeatmapColor(double t);
 void EndPlot();
 
 /// The information of the plots drawn in the previous frame (and this frame so far).
