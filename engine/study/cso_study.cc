@@ -54,6 +54,105 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   return Compute(p, spec, w, control);
 }
 
+// A method's optimum: the plant family it ran on, its result and its check on the true model.
+struct Done {
+  const Method* method;
+  const cso::PlantFamily* family;
+  cso::CsoResult result;
+  cso::CsoCheck on_truth;
+};
+
+// Table 5-1 layout: one column per method.
+Table Table51(const std::vector<Done>& done, const CsoSettings& w) {
+  Table t;
+  t.columns = {"quantity"};
+  for (const auto& d : done) t.columns.push_back(d.method->name);
+  auto row = [&](const std::string& label, auto get) {
+    std::vector<io::Json> cells = {label};
+    for (const auto& d : done) cells.push_back(get(d));
+    t.rows.push_back(std::move(cells));
+  };
+  using D = const Done&;
+  row("model", [](D d) { return io::Json(d.family->name); });
+  row(w.parameter + "*", [](D d) { return io::Json(d.result.x.p); });
+  row("omega_b* [rad/s]", [](D d) { return io::Json(d.result.x.omega_b); });
+  row("omega_c* [rad/s]", [](D d) { return io::Json(d.result.x.omega_c); });
+  row("Kp*", [](D d) { return io::Json(d.result.x.kp); });
+  row("iterations", [](D d) { return io::Json(d.result.iterations); });
+  row("line-search steps", [](D d) {
+    return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
+  });
+  // "-" where the true structure has no model at the optimum (off the block's mesh).
+  auto on_truth = [](D d, double v) { return d.on_truth.evaluated ? io::Json(v) : io::Json("-"); };
+  row("PM [deg] (true structure)", [&](D d) { return on_truth(d, d.on_truth.pm_deg); });
+  row("GM [dB] (true structure)", [&](D d) { return on_truth(d, d.on_truth.gm_db); });
+  row("GM [dB] (true structure, smallest)", [&](D d) { return on_truth(d, d.on_truth.gm_min_db); });
+  row("PM [deg] (model)", [](D d) { return io::Json(d.result.check.pm_deg); });
+  row("GM [dB] (model, smallest)", [](D d) { return io::Json(d.result.check.gm_min_db); });
+  row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
+  row("||Wp S||inf (true structure)", [&](D d) { return on_truth(d, d.on_truth.hinf_norm); });
+  row("solver", [](D d) { return io::Json(d.result.solver); });
+  return t;
+}
+
+// |Wp S| at the optima (figure 5-7), L at the first one and the nested line searches.
+void AddFigures(const std::vector<Done>& done, StudyResult& r) {
+  if (!done.empty()) {
+    // |Wp S| of every optimum against the bound 1 (thesis A figure 5-7, right).
+    Figure fig;
+    fig.name = "sensitivity";
+    fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
+    Panel pn = LogFrequencyPanel("|Wp S|", AxisUnit::kPlain, AxisScale::kLog10);
+    pn.x_label = "frequency [rad/s]";
+    std::vector<Curves> curves;
+    for (const auto& d : done) {
+      curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
+      pn.series.push_back({d.method->name, curves.back().loop.w, curves.back().loop.wps});
+    }
+    const std::vector<double>& w0 = curves[0].loop.w;
+    pn.series.push_back(HorizontalLine("bound 1", w0.front(), w0.back(), 1.0, 2.0f));
+    fig.panels.push_back(std::move(pn));
+    r.figures.push_back(std::move(fig));
+
+    // Bode of L = CG at the first optimum.
+    const Curves& c = curves[0];
+    Figure bode;
+    bode.name = "open_loop";
+    bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
+    BodePanels bp = MakeBodePanels({"|L| [dB]", "arg L [deg]", "frequency [rad/s]"});
+    bp.Add("|L|", "arg L", c.loop.w, c.loop.l_mag_db, c.l_phase_deg);
+    bode.panels = std::move(bp).Take();
+    r.figures.push_back(std::move(bode));
+  }
+  // Nested line-search histories (thesis A figures 5-5, 5-6).
+  Figure ls;
+  ls.name = "line_search";
+  ls.title = "Nested optimization: bandwidth omega_b(k) of the line search";
+  Panel lp;
+  lp.x_label = "line-search step k";
+  lp.y_label = "omega_b [rad/s]";
+  for (const auto& d : done) {
+    if (!d.method->nested) continue;
+    Series s{d.method->name, {}, {}, SeriesKind::kLineMarkers};
+    Series f{d.method->name + " feasible", {}, {}, SeriesKind::kMarkers};
+    for (const auto& h : d.result.history) {
+      s.x.push_back(h.k);
+      s.y.push_back(h.omega_b);
+      if (h.feasible) {
+        f.x.push_back(h.k);
+        f.y.push_back(h.omega_b);
+      }
+    }
+    f.marker = MarkerShape::kSquare;
+    lp.series.push_back(std::move(s));
+    lp.series.push_back(std::move(f));
+  }
+  if (!lp.series.empty()) {
+    ls.panels.push_back(std::move(lp));
+    r.figures.push_back(std::move(ls));
+  }
+}
+
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
                     const RunControl& control) {
   const io::StructuralModel model = StudyModel(p, w);
@@ -79,12 +178,6 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     }
   }
 
-  struct Done {
-    const Method* method;
-    const cso::PlantFamily* family;
-    cso::CsoResult result;
-    cso::CsoCheck on_truth;
-  };
   std::vector<Done> done;
   int it_offset = 0;
   std::string failures;
@@ -156,91 +249,8 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     r.message = failures;
   }
 
-  // Table 5-1 layout: one column per method.
-  Table t;
-  t.columns = {"quantity"};
-  for (const auto& d : done) t.columns.push_back(d.method->name);
-  auto row = [&](const std::string& label, auto get) {
-    std::vector<io::Json> cells = {label};
-    for (const auto& d : done) cells.push_back(get(d));
-    t.rows.push_back(std::move(cells));
-  };
-  using D = const Done&;
-  row("model", [](D d) { return io::Json(d.family->name); });
-  row(w.parameter + "*", [](D d) { return io::Json(d.result.x.p); });
-  row("omega_b* [rad/s]", [](D d) { return io::Json(d.result.x.omega_b); });
-  row("omega_c* [rad/s]", [](D d) { return io::Json(d.result.x.omega_c); });
-  row("Kp*", [](D d) { return io::Json(d.result.x.kp); });
-  row("iterations", [](D d) { return io::Json(d.result.iterations); });
-  row("line-search steps", [](D d) {
-    return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
-  });
-  // "-" where the true structure has no model at the optimum (off the block's mesh).
-  auto on_truth = [](D d, double v) { return d.on_truth.evaluated ? io::Json(v) : io::Json("-"); };
-  row("PM [deg] (true structure)", [&](D d) { return on_truth(d, d.on_truth.pm_deg); });
-  row("GM [dB] (true structure)", [&](D d) { return on_truth(d, d.on_truth.gm_db); });
-  row("GM [dB] (true structure, smallest)", [&](D d) { return on_truth(d, d.on_truth.gm_min_db); });
-  row("PM [deg] (model)", [](D d) { return io::Json(d.result.check.pm_deg); });
-  row("GM [dB] (model, smallest)", [](D d) { return io::Json(d.result.check.gm_min_db); });
-  row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
-  row("||Wp S||inf (true structure)", [&](D d) { return on_truth(d, d.on_truth.hinf_norm); });
-  row("solver", [](D d) { return io::Json(d.result.solver); });
-  r.tables.emplace_back("table_5_1", std::move(t));
-
-  if (!done.empty()) {
-    // |Wp S| of every optimum against the bound 1 (thesis A figure 5-7, right).
-    Figure fig;
-    fig.name = "sensitivity";
-    fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
-    Panel pn = LogFrequencyPanel("|Wp S|", AxisUnit::kPlain, AxisScale::kLog10);
-    pn.x_label = "frequency [rad/s]";
-    std::vector<Curves> curves;
-    for (const auto& d : done) {
-      curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
-      pn.series.push_back({d.method->name, curves.back().loop.w, curves.back().loop.wps});
-    }
-    const std::vector<double>& w0 = curves[0].loop.w;
-    pn.series.push_back(HorizontalLine("bound 1", w0.front(), w0.back(), 1.0, 2.0f));
-    fig.panels.push_back(std::move(pn));
-    r.figures.push_back(std::move(fig));
-
-    // Bode of L = CG at the first optimum.
-    const Curves& c = curves[0];
-    Figure bode;
-    bode.name = "open_loop";
-    bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
-    BodePanels bp = MakeBodePanels({"|L| [dB]", "arg L [deg]", "frequency [rad/s]"});
-    bp.Add("|L|", "arg L", c.loop.w, c.loop.l_mag_db, c.l_phase_deg);
-    bode.panels = std::move(bp).Take();
-    r.figures.push_back(std::move(bode));
-  }
-  // Nested line-search histories (thesis A figures 5-5, 5-6).
-  Figure ls;
-  ls.name = "line_search";
-  ls.title = "Nested optimization: bandwidth omega_b(k) of the line search";
-  Panel lp;
-  lp.x_label = "line-search step k";
-  lp.y_label = "omega_b [rad/s]";
-  for (const auto& d : done) {
-    if (!d.method->nested) continue;
-    Series s{d.method->name, {}, {}, SeriesKind::kLineMarkers};
-    Series f{d.method->name + " feasible", {}, {}, SeriesKind::kMarkers};
-    for (const auto& h : d.result.history) {
-      s.x.push_back(h.k);
-      s.y.push_back(h.omega_b);
-      if (h.feasible) {
-        f.x.push_back(h.k);
-        f.y.push_back(h.omega_b);
-      }
-    }
-    f.marker = MarkerShape::kSquare;
-    lp.series.push_back(std::move(s));
-    lp.series.push_back(std::move(f));
-  }
-  if (!lp.series.empty()) {
-    ls.panels.push_back(std::move(lp));
-    r.figures.push_back(std::move(ls));
-  }
+  r.tables.emplace_back("table_5_1", Table51(done, w));
+  AddFigures(done, r);
   return r;
 }
 
