@@ -23,241 +23,27 @@
 #include "lti/frequency_response.h"
 #include "lti/loop.h"
 #include "lti/tunable.h"
-#include "pdss/sampling.h"
-#include "study/registry.h"
-#include "study/common_settings.h"
+#include "study/cso_study.h"
+#include "study/presentation.h"
 
 namespace ew {
 
 namespace {
 
-const std::vector<std::string> kMethods = {"true",       "true_free",   "pdss",
-                                           "integrated", "nested_half", "nested_golden"};
+using namespace cso_study;
 
-struct Method {
-  std::string name;
-  bool pdss = false;    // plant family
-  bool nested = false;
-  cso::CsoOptions options;
-};
-
-struct CsoSettings {
-  int nx = 0, ny = 0;  // block_with_hole: the study's mesh (0: the model's)
-  std::string parameter = "m";
-  long input = 0, output = 0;
-  cso::PdssFamilyOptions pdss;
-  std::vector<Method> methods;
-};
-
-io::StructuralModel StudyModel(const io::Project& p, const CsoSettings& w) {
-  return StructuralModelOnMesh(p, w.nx, w.ny);
-}
-
-// Throws the engine's option error at the JSON path of the settings that hold it.
-// In a per-method block (`true_model`, `nested`, ...) the start bandwidth is `omega_b0` and the
-// start parameter value is the parameter's name.
-void CheckOptions(const io::JsonReader& s, const cso::CsoOptions& o, const std::string& method,
-                  bool block = false, const std::string& parameter = "") {
-  if (auto bad = o.Validate()) {
-    std::string field = bad->field;
-    if (block && field == "start.omega_b") field = "omega_b0";
-    if (block && field == "start.p") field = parameter;
-    throw InputError(s.path() + "." + field, bad->message + " (method " + method + ")");
-  }
-}
-
-// The options every method starts from: the study's backend is NLopt SLSQP, the browser's,
-// natively too (the same optima as Ipopt, about 30 times faster on this small problem;
-// docs/validation_notes).
-cso::CsoOptions BaseOptions() {
-  cso::CsoOptions o;
-  o.solver = "NLopt SLSQP";
-  return o;
-}
-
-// The PDSS model of the structure (thesis A chapter 4; the `pdss` study's fit).
-cso::PdssFamilyOptions PdssDefaults() {
-  cso::PdssFamilyOptions o;
-  o.samples = {0.35, 0.7, 1.05, 1.4};
-  o.local.scaling = pdss::ModeScaling::kFirstEntry;
-  o.fit.underdetermined = pdss::Underdetermined::kBasic;
-  o.threads = 1;
-  return o;
-}
-
-// A per-method block of Table 5-2: `starts`, `omega_b0` (its start bandwidth; default
-// start.omega_b), `max_iterations`, and for the nested method the line search's settings.
-void AddMethodBlock(SettingsSchema& s, const std::string& key, const std::string& doc, int starts,
-                    double omega_b0, int max_iterations, bool nested) {
-  const cso::CsoOptions d = BaseOptions();
-  s.Add(key, SettingKind::kObject).Doc(doc).Ref("thesis A Table 5-2");
-  if (!nested) s.Add(key + ".starts", SettingKind::kInteger).Range(1, 10000).Default(starts).Doc("random starts");
-  auto& w = s.Add(key + ".omega_b0", SettingKind::kPositive).Unit("rad/s").Doc("start bandwidth");
-  if (omega_b0 > 0) w.Default(omega_b0);
-  else w.DefaultText("start.omega_b");
-  s.Add(key + ".max_iterations", SettingKind::kInteger).Range(1, 1000000).Default(max_iterations)
-      .Doc("iterations per NLP solve");
-  if (nested) {
-    s.Add(key + ".step0", SettingKind::kPositive).Unit("rad/s").Default(d.step0).Doc("first step s(0) of ωb");
-    s.Add(key + ".delta", SettingKind::kPositive).Unit("rad/s").Default(d.delta).Doc("stop when the step is below δ");
-    s.Add(key + ".max_line_iterations", SettingKind::kInteger).Range(1, 100000).Default(d.max_line_iterations)
-        .Doc("line-search steps");
-  }
-}
-
-const SettingsSchema& Schema() {
-  static const SettingsSchema schema = [] {
-    const cso::CsoOptions d = BaseOptions();
-    SettingsSchema s;
-    s.Add("parameter", SettingKind::kString).Default("m").Doc("the structural parameter p (a plain parameter of the model)");
-    s.Add("input", SettingKind::kChannel).Default(0).Doc("actuator of the plant channel");
-    s.Add("output", SettingKind::kChannel).Output().Default(0).Doc("sensor of the plant channel");
-    AddCsoCommonSettings(s, d);
-    s.Add("start", SettingKind::kObject).Doc("start point; the controller's is the manual design of Table 5-1");
-    s.Add("start.<parameter>", SettingKind::kNumber).Default(d.start.p).Doc("structural parameter");
-    s.Add("start.Kp", SettingKind::kPositive).Default(d.start.kp).Doc("controller gain");
-    s.Add("start.omega_c", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_c).Doc("lead frequency");
-    s.Add("start.omega_b", SettingKind::kPositive).Unit("rad/s").Default(d.start.omega_b).Doc("bandwidth");
-    s.Add("alpha", SettingKind::kNonNegative).Default(d.alpha).Doc("weight of the mass").Ref("thesis A eq. (2-4)");
-    AddPdssFamilySettings(s, PdssDefaults(), true);
-    AddMethodBlock(s, "true_model", "method true (p fixed at true_model.<parameter>)", 15, 4.1, 1000, false);
-    s.Add("true_model.<parameter>", SettingKind::kNumber).Default(0.8944).Doc("the fixed structural parameter");
-    AddMethodBlock(s, "pdss_model", "method pdss (all variables on the PDSS model, multi-start)", 15, 4.2, 1000, false);
-    AddMethodBlock(s, "integrated", "methods true_free and integrated", 1, 0, 100, false);
-    AddMethodBlock(s, "nested", "methods nested_half and nested_golden", 1, 0, 100, true);
-    s.Add("methods", SettingKind::kCustom).Type("array of method names")
-        .Default(io::Json(kMethods)).Doc("the columns of Table 5-1 to compute, each once: " +
-                                           io::Json(kMethods).dump());
-    AddBlockMeshSetting(s);
-    return s;
-  }();
-  return schema;
-}
-
-CsoSettings ReadSettings(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBlockWithHole))
-    throw InputError(s.path(), "a project whose model is lumped or block_with_hole for a cso study",
-                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
-  const StudySettings in(Schema(), s, &p.model);
-  CsoSettings w;
-  ReadBlockMesh(p, s, &w.nx, &w.ny);
-  const io::StructuralModel model = StudyModel(p, w);
-  w.parameter = in.String("parameter");
-  if (std::string why = pdss::CheckParameterName(model, w.parameter); !why.empty()) {
-    if (!in.Has("parameter")) s.Required("parameter");  // the default "m" does not fit: ask for it
-    in.Reader("parameter").FailMessage("expected " + why);
-  }
-  w.input = in.Channel("input");
-  w.output = in.Channel("output");
-
-  cso::CsoOptions base = BaseOptions();
-  ReadCsoCommon(in, base);
-  base.start.p = in.Number("start.<parameter>");
-  base.start.kp = in.Number("start.Kp");
-  base.start.omega_c = in.Number("start.omega_c");
-  base.start.omega_b = in.Number("start.omega_b");
-  base.alpha = in.Number("alpha");
-  CheckOptions(s, base, "all");
-
-  w.pdss = PdssDefaults();
-  ReadPdssFamily(in, model, w.parameter, true, w.pdss);
-
-  std::vector<std::string> selected = kMethods;
-  if (in.Has("methods")) {
-    const io::JsonReader v = in.Reader("methods");
-    selected.clear();
-    for (size_t k = 0; k < v.ArraySize(); ++k) {
-      const std::string m = v.At(k).OneOf({"true", "true_free", "pdss", "integrated", "nested_half",
-                                           "nested_golden"});
-      if (std::find(selected.begin(), selected.end(), m) != selected.end())
-        v.At(k).Fail("a method not listed before");
-      selected.push_back(m);
-    }
-    if (selected.empty()) v.Fail("at least one method");
-  }
-  // Per-method blocks (Table 5-2).
-  auto block = [&](const std::string& key, bool with_p, bool nested) {
-    cso::CsoOptions o = base;
-    if (!nested) o.starts = (int)in.Integer(key + ".starts");
-    if (in.Has(key + ".omega_b0") || !Schema().Find(key + ".omega_b0")->default_value.is_null())
-      o.start.omega_b = in.Number(key + ".omega_b0");
-    o.max_iterations = (int)in.Integer(key + ".max_iterations");
-    if (with_p) o.start.p = in.Number(key + ".<parameter>");
-    if (nested) {
-      o.step0 = in.Number(key + ".step0");
-      o.delta = in.Number(key + ".delta");
-      o.max_line_iterations = (int)in.Integer(key + ".max_line_iterations");
-    }
-    if (in.Has(key)) CheckOptions(in.Reader(key), o, key, true, w.parameter);
-    return o;
-  };
-  const cso::CsoOptions true_o = block("true_model", true, false);
-  const cso::CsoOptions pdss_o = block("pdss_model", false, false);
-  const cso::CsoOptions int_o = block("integrated", false, false);
-  const cso::CsoOptions nest_o = block("nested", false, true);
-  for (const auto& m : selected) {
-    Method x;
-    x.name = m;
-    if (m == "true") {
-      x.options = true_o;
-      x.options.optimize_p = false;
-    } else if (m == "true_free") {  // the integrated method (§5-2) on the true model
-      x.options = int_o;
-    } else if (m == "pdss") {
-      x.pdss = true;
-      x.options = pdss_o;
-    } else if (m == "integrated") {
-      x.pdss = true;
-      x.options = int_o;
-    } else {
-      x.pdss = true;
-      x.nested = true;
-      x.options = nest_o;
-      x.options.lambda = m == "nested_half" ? 0.5 : cso::kGoldenLambda;
-    }
-    CheckOptions(s, x.options, m);
-    w.methods.push_back(std::move(x));
-  }
-  return w;
-}
-
-// |Wp S(jω)| and the Bode data of L at a design, on a log grid.
+// |S|, 1/|Wp|, |Wp S| and the Bode data of L at a design, on a log grid.
 struct Curves {
-  std::vector<double> w, wps, inv_wp, l_mag_db, l_phase_deg;
+  LoopCurves loop;
+  std::vector<double> l_phase_deg;
 };
 
 Curves CurvesAt(const cso::PlantFamily& f, const cso::DesignPoint& d, const cso::CsoOptions& o) {
-  Curves c;
   const lti::LeadRollOffController C(d.kp, d.omega_c);
-  const lti::PerformanceWeight W(d.omega_b, o.A, o.M);
   const lti::StateSpace G = f.plant(d.p);
   const lti::OneDofLoop lp = lti::MakeOneDofLoop(G, C.ToStateSpace());
-  c.w = lti::AdaptiveFrequencyGrid(lp.L, 0.1, 1000.0, 400);
-  const lti::FrequencyResponseEvaluator ev(G);
-  for (double w : c.w) {
-    const std::complex<double> g = ev.Evaluate(w)(0, 0), l = g * C.Response(w);
-    const std::complex<double> s = 1.0 / (1.0 + l);
-    c.wps.push_back(std::abs(W.Response(w) * s));
-    c.inv_wp.push_back(1.0 / std::abs(W.Response(w)));
-    c.l_mag_db.push_back(20.0 * std::log10(std::abs(l)));
-  }
-  c.l_phase_deg = lti::Bode(lp.L, 0, 0, c.w).phase_deg;
-  return c;
-}
-
-// What identifies the model for the result (RunStudy's cache adds the settings): the model's JSON
-// without what the optimization does not depend on (descriptions, channel names, the value of the
-// design parameter, which is optimized or set by the settings).
-std::string ModelKey(const io::Project& p, const StudySpec& spec) {
-  if (!p.document.contains("model")) return {};
-  const CsoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
-  io::Json m = p.document["model"];
-  for (const char* k : {"description", "input_names", "output_names"}) m.erase(k);
-  if (m.contains("network") && m["network"].contains("parameters"))
-    for (auto& q : m["network"]["parameters"])
-      if (q.contains("name") && q["name"] == w.parameter) q.erase("value");
-  if (m.contains("block")) m["block"].erase(w.parameter);
-  return m.dump();
+  const std::vector<double> w = lti::AdaptiveFrequencyGrid(lp.L, 0.1, 1000.0, 400);
+  return {LoopCurvesOnGrid(G, C, lti::PerformanceWeight(d.omega_b, o.A, o.M), w), lti::Bode(lp.L, 0, 0, w).phase_deg};
 }
 
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
@@ -266,6 +52,105 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
 StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& control) {
   const CsoSettings w = ReadSettings(p, io::JsonReader(spec.settings, spec.path + ".settings"));
   return Compute(p, spec, w, control);
+}
+
+// A method's optimum: the plant family it ran on, its result and its check on the true model.
+struct Done {
+  const Method* method;
+  const cso::PlantFamily* family;
+  cso::CsoResult result;
+  cso::CsoCheck on_truth;
+};
+
+// Table 5-1 layout: one column per method.
+Table Table51(const std::vector<Done>& done, const CsoSettings& w) {
+  Table t;
+  t.columns = {"quantity"};
+  for (const auto& d : done) t.columns.push_back(d.method->name);
+  auto row = [&](const std::string& label, auto get) {
+    std::vector<io::Json> cells = {label};
+    for (const auto& d : done) cells.push_back(get(d));
+    t.rows.push_back(std::move(cells));
+  };
+  using D = const Done&;
+  row("model", [](D d) { return io::Json(d.family->name); });
+  row(w.parameter + "*", [](D d) { return io::Json(d.result.x.p); });
+  row("omega_b* [rad/s]", [](D d) { return io::Json(d.result.x.omega_b); });
+  row("omega_c* [rad/s]", [](D d) { return io::Json(d.result.x.omega_c); });
+  row("Kp*", [](D d) { return io::Json(d.result.x.kp); });
+  row("iterations", [](D d) { return io::Json(d.result.iterations); });
+  row("line-search steps", [](D d) {
+    return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
+  });
+  // "-" where the true structure has no model at the optimum (off the block's mesh).
+  auto on_truth = [](D d, double v) { return d.on_truth.evaluated ? io::Json(v) : io::Json("-"); };
+  row("PM [deg] (true structure)", [&](D d) { return on_truth(d, d.on_truth.pm_deg); });
+  row("GM [dB] (true structure)", [&](D d) { return on_truth(d, d.on_truth.gm_db); });
+  row("GM [dB] (true structure, smallest)", [&](D d) { return on_truth(d, d.on_truth.gm_min_db); });
+  row("PM [deg] (model)", [](D d) { return io::Json(d.result.check.pm_deg); });
+  row("GM [dB] (model, smallest)", [](D d) { return io::Json(d.result.check.gm_min_db); });
+  row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
+  row("||Wp S||inf (true structure)", [&](D d) { return on_truth(d, d.on_truth.hinf_norm); });
+  row("solver", [](D d) { return io::Json(d.result.solver); });
+  return t;
+}
+
+// |Wp S| at the optima (figure 5-7), L at the first one and the nested line searches.
+void AddFigures(const std::vector<Done>& done, StudyResult& r) {
+  if (!done.empty()) {
+    // |Wp S| of every optimum against the bound 1 (thesis A figure 5-7, right).
+    Figure fig;
+    fig.name = "sensitivity";
+    fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
+    Panel pn = LogFrequencyPanel("|Wp S|", AxisUnit::kPlain, AxisScale::kLog10);
+    pn.x_label = "frequency [rad/s]";
+    std::vector<Curves> curves;
+    for (const auto& d : done) {
+      curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
+      pn.series.push_back({d.method->name, curves.back().loop.w, curves.back().loop.wps});
+    }
+    const std::vector<double>& w0 = curves[0].loop.w;
+    pn.series.push_back(HorizontalLine("bound 1", w0.front(), w0.back(), 1.0, 2.0f));
+    fig.panels.push_back(std::move(pn));
+    r.figures.push_back(std::move(fig));
+
+    // Bode of L = CG at the first optimum.
+    const Curves& c = curves[0];
+    Figure bode;
+    bode.name = "open_loop";
+    bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
+    BodePanels bp = MakeBodePanels({"|L| [dB]", "arg L [deg]", "frequency [rad/s]"});
+    bp.Add("|L|", "arg L", c.loop.w, c.loop.l_mag_db, c.l_phase_deg);
+    bode.panels = std::move(bp).Take();
+    r.figures.push_back(std::move(bode));
+  }
+  // Nested line-search histories (thesis A figures 5-5, 5-6).
+  Figure ls;
+  ls.name = "line_search";
+  ls.title = "Nested optimization: bandwidth omega_b(k) of the line search";
+  Panel lp;
+  lp.x_label = "line-search step k";
+  lp.y_label = "omega_b [rad/s]";
+  for (const auto& d : done) {
+    if (!d.method->nested) continue;
+    Series s{d.method->name, {}, {}, SeriesKind::kLineMarkers};
+    Series f{d.method->name + " feasible", {}, {}, SeriesKind::kMarkers};
+    for (const auto& h : d.result.history) {
+      s.x.push_back(h.k);
+      s.y.push_back(h.omega_b);
+      if (h.feasible) {
+        f.x.push_back(h.k);
+        f.y.push_back(h.omega_b);
+      }
+    }
+    f.marker = MarkerShape::kSquare;
+    lp.series.push_back(std::move(s));
+    lp.series.push_back(std::move(f));
+  }
+  if (!lp.series.empty()) {
+    ls.panels.push_back(std::move(lp));
+    r.figures.push_back(std::move(ls));
+  }
 }
 
 StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettings& w,
@@ -293,12 +178,6 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     }
   }
 
-  struct Done {
-    const Method* method;
-    const cso::PlantFamily* family;
-    cso::CsoResult result;
-    cso::CsoCheck on_truth;
-  };
   std::vector<Done> done;
   int it_offset = 0;
   std::string failures;
@@ -370,104 +249,8 @@ StudyResult Compute(const io::Project& p, const StudySpec& spec, const CsoSettin
     r.message = failures;
   }
 
-  // Table 5-1 layout: one column per method.
-  Table t;
-  t.columns = {"quantity"};
-  for (const auto& d : done) t.columns.push_back(d.method->name);
-  auto row = [&](const std::string& label, auto get) {
-    std::vector<io::Json> cells = {label};
-    for (const auto& d : done) cells.push_back(get(d));
-    t.rows.push_back(std::move(cells));
-  };
-  using D = const Done&;
-  row("model", [](D d) { return io::Json(d.family->name); });
-  row(w.parameter + "*", [](D d) { return io::Json(d.result.x.p); });
-  row("omega_b* [rad/s]", [](D d) { return io::Json(d.result.x.omega_b); });
-  row("omega_c* [rad/s]", [](D d) { return io::Json(d.result.x.omega_c); });
-  row("Kp*", [](D d) { return io::Json(d.result.x.kp); });
-  row("iterations", [](D d) { return io::Json(d.result.iterations); });
-  row("line-search steps", [](D d) {
-    return d.method->nested ? io::Json(d.result.line_iterations) : io::Json("-");
-  });
-  // "-" where the true structure has no model at the optimum (off the block's mesh).
-  auto on_truth = [](D d, double v) { return d.on_truth.evaluated ? io::Json(v) : io::Json("-"); };
-  row("PM [deg] (true structure)", [&](D d) { return on_truth(d, d.on_truth.pm_deg); });
-  row("GM [dB] (true structure)", [&](D d) { return on_truth(d, d.on_truth.gm_db); });
-  row("GM [dB] (true structure, smallest)", [&](D d) { return on_truth(d, d.on_truth.gm_min_db); });
-  row("PM [deg] (model)", [](D d) { return io::Json(d.result.check.pm_deg); });
-  row("GM [dB] (model, smallest)", [](D d) { return io::Json(d.result.check.gm_min_db); });
-  row("||Wp S||inf (model)", [](D d) { return io::Json(d.result.check.hinf_norm); });
-  row("||Wp S||inf (true structure)", [&](D d) { return on_truth(d, d.on_truth.hinf_norm); });
-  row("solver", [](D d) { return io::Json(d.result.solver); });
-  r.tables.emplace_back("table_5_1", std::move(t));
-
-  if (!done.empty()) {
-    // |Wp S| of every optimum against the bound 1 (thesis A figure 5-7, right).
-    Figure fig;
-    fig.name = "sensitivity";
-    fig.title = "Weighted sensitivity |Wp S| at the optima (bound 1)";
-    Panel pn;
-    pn.x_label = "frequency [rad/s]";
-    pn.y_label = "|Wp S|";
-    pn.x_scale = AxisScale::kLog10;
-    pn.y_scale = AxisScale::kLog10;
-    std::vector<Curves> curves;
-    for (const auto& d : done) {
-      curves.push_back(CurvesAt(*d.family, d.result.x, d.method->options));
-      pn.series.push_back({d.method->name, curves.back().w, curves.back().wps});
-    }
-    Series one{"bound 1", {curves[0].w.front(), curves[0].w.back()}, {1.0, 1.0}};
-    one.style = LineStyle::kDashed;
-    pn.series.push_back(one);
-    fig.panels.push_back(std::move(pn));
-    r.figures.push_back(std::move(fig));
-
-    // Bode of L = CG at the first optimum with its headline crossovers.
-    const Curves& c = curves[0];
-    Figure bode;
-    bode.name = "open_loop";
-    bode.title = "Loop transfer L = CG at the " + done[0].method->name + " optimum";
-    Panel mag;
-    mag.y_label = "|L| [dB]";
-    mag.y_unit = AxisUnit::kDecibel;
-    mag.x_scale = AxisScale::kLog10;
-    mag.legend = false;
-    mag.series.push_back({"|L|", c.w, c.l_mag_db});
-    Panel ph = mag;
-    ph.series = {{"arg L", c.w, c.l_phase_deg}};
-    ph.y_label = "arg L [deg]";
-    ph.y_unit = AxisUnit::kDegree;
-    ph.x_label = "frequency [rad/s]";
-    bode.panels = {std::move(mag), std::move(ph)};
-    r.figures.push_back(std::move(bode));
-  }
-  // Nested line-search histories (thesis A figures 5-5, 5-6).
-  Figure ls;
-  ls.name = "line_search";
-  ls.title = "Nested optimization: bandwidth omega_b(k) of the line search";
-  Panel lp;
-  lp.x_label = "line-search step k";
-  lp.y_label = "omega_b [rad/s]";
-  for (const auto& d : done) {
-    if (!d.method->nested) continue;
-    Series s{d.method->name, {}, {}, SeriesKind::kLineMarkers};
-    Series f{d.method->name + " feasible", {}, {}, SeriesKind::kMarkers};
-    for (const auto& h : d.result.history) {
-      s.x.push_back(h.k);
-      s.y.push_back(h.omega_b);
-      if (h.feasible) {
-        f.x.push_back(h.k);
-        f.y.push_back(h.omega_b);
-      }
-    }
-    f.marker = MarkerShape::kSquare;
-    lp.series.push_back(std::move(s));
-    lp.series.push_back(std::move(f));
-  }
-  if (!lp.series.empty()) {
-    ls.panels.push_back(std::move(lp));
-    r.figures.push_back(std::move(ls));
-  }
+  r.tables.emplace_back("table_5_1", Table51(done, w));
+  AddFigures(done, r);
   return r;
 }
 
