@@ -20,7 +20,10 @@ mkdir -p "$PREFIX/lib" "$PREFIX/stamps"
 exec 9>"$CACHE/wasm/.lock"
 flock 9
 
-EMCC_VERSION=$(emcc --version | head -n1)
+# Read the whole output and keep its first line: `emcc --version | head -n1` let head close the
+# pipe while emcc still wrote, and emcc's BrokenPipeError failed the step (pipefail; seen in CI).
+EMCC_VERSION=$(emcc --version)
+EMCC_VERSION=${EMCC_VERSION%%$'\n'*}
 # origin FOLDER: the tarball CACHE/src/FOLDER was unpacked from (install-deps.sh writes it).
 origin() { cat "$CACHE/src/$1/.orig"; }
 # up_to_date NAME KEY: true when NAME was built with the current compiler, flags and KEY (the
