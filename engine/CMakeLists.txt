@@ -11,8 +11,9 @@
 #   pdss       → model        parameter-dependent state-space models
 #   io         → model        project files (reading, writing, editing)
 #   cso        → pdss, optim  controller-structure optimization, Pareto fronts
-#   study      → cso, io      study types, settings, results
-#   (assign/, to come: → modal, model, lti, optim; never study/ or ui/)
+#   assign     → model, optim eigenstructure assignment by structural modification (thesis B
+#                             ch. 2–3): specification, lifted homotopy, matching, reports
+#   study      → cso, io, assign   study types, settings, results
 #
 # The ew_engine_domain(NAME DEPENDENCIES...) lines below are the graph. Dependencies are
 # transitive (PUBLIC), so each domain sees everything below it. Every target has engine/ as its
@@ -45,7 +46,8 @@ ew_engine_domain(model modal)
 ew_engine_domain(pdss model)
 ew_engine_domain(io model)
 ew_engine_domain(cso pdss optim)
-ew_engine_domain(study cso io)
+ew_engine_domain(assign structure modal model lti optim)
+ew_engine_domain(study cso io assign)
 
 # Third-party libraries where they are used. core/versions.cc reports the versions of Eigen,
 # Spectra, nlohmann_json, NLopt and Ipopt, so core sees their headers.

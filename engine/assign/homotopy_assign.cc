@@ -1,0 +1,162 @@
+#include "assign/homotopy_assign.h"
+
+#include <chrono>
+
+#include "optim/homotopy.h"
+#include "optim/multi_start.h"
+
+namespace ew::assign {
+
+using optim::Result;
+using optim::SolveStatus;
+
+std::optional<std::string> AssignOptions::Validate() const {
+  if (homotopy_steps < 2)
+    return "homotopy_steps: expected at least 2 (lambda = 0 and 1), got " + std::to_string(homotopy_steps);
+  if (starts < 1) return "starts: expected a positive number, got " + std::to_string(starts);
+  return solve.Validate();
+}
+
+std::unique_ptr<optim::Solver> SelectSolver(const std::string& name, const optim::Problem& problem,
+                                            std::string* why) {
+  if (name == "auto") return optim::ChooseSolver(problem, why);
+  for (auto& s : optim::AllSolvers()) {
+    if (s->name() != name) continue;
+    if (!s->available()) {
+      if (why) *why = name + ": not available in this build";
+      return nullptr;
+    }
+    if (auto support = s->Supports(problem); !support) {
+      if (why) *why = name + ": " + support.explanation;
+      return nullptr;
+    }
+    return std::move(s);
+  }
+  if (why) *why = "solver: no backend named \"" + name + "\"";
+  return nullptr;
+}
+
+namespace {
+
+void Finish(const AssignmentProblem& p, const Vec& z, AssignOutcome& out) {
+  out.z = z;
+  out.x = p.X(z);
+  out.y = p.Y(z);
+  out.residual = p.Residual(z);
+  out.penalty = p.Penalty(z);
+  out.cost = (out.residual + out.penalty) / (p.residual_scale() * p.residual_scale());
+}
+
+}  // namespace
+
+AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& start, const AssignOptions& options) {
+  AssignOutcome out;
+  const optim::Problem original = p.Original();
+  std::string why;
+  auto solver = SelectSolver(options.solver, original, &why);
+  if (!solver) {
+    out.status = SolveStatus::kInvalidInput;
+    out.message = why;
+    Finish(p, start, out);
+    return out;
+  }
+  out.solver = solver->name();
+  if (p.terms().empty() || options.method == AssignMethod::kLocal) {
+    // Linear least squares (no bilinear term), or the plain local solve of (2.3).
+    Result r = solver->Solve(original, start, options.solve);
+    out.solves = 1;
+    out.status = r.status;
+    out.message = (p.terms().empty() ? "linear least squares: " : "local solve: ") + r.BriefReport();
+    Finish(p, r.x.size() == start.size() ? r.x : start, out);
+    return out;
+  }
+  const optim::McCormickHomotopy hom = p.Homotopy();
+  optim::HomotopyOptions ho;
+  ho.steps = options.homotopy_steps;
+  optim::SolveOptions so = options.solve;
+  const optim::ProblemFamily family = hom.Family();
+  optim::HomotopyResult h;
+  if (options.on_step) {
+    // Steps one by one so that progress over λ can be reported (same warm starts as the driver).
+    Vec zt = hom.Lift(start);
+    h.completed = true;
+    for (double lambda : optim::HomotopySchedule(ho)) {
+      Result r = solver->Solve(family(lambda), zt, so);
+      h.steps.push_back({lambda, r});
+      h.final = r;
+      if (!r.ok()) {
+        h.completed = false;
+        break;
+      }
+      zt = r.x;
+      if (!options.on_step(lambda, r.cost)) {
+        h.final.status = SolveStatus::kCancelled;
+        h.completed = false;
+        break;
+      }
+    }
+  } else {
+    h = optim::SolveHomotopy(*solver, family, hom.Lift(start), ho, so);
+  }
+  out.homotopy_steps = static_cast<int>(h.steps.size());
+  out.solves = out.homotopy_steps;
+  // The last solved point of the path (the start if none was).
+  Vec z = start;
+  for (auto it = h.steps.rbegin(); it != h.steps.rend(); ++it)
+    if (it->result.ok()) {
+      z = it->result.x.head(p.nz());
+      break;
+    }
+  out.status = h.completed ? SolveStatus::kSolved : h.final.status;
+  out.message = "homotopy (" + std::to_string(out.homotopy_steps) + " solves" +
+                (h.completed ? ", reached lambda = 1" : ", stopped: " + h.final.backend_message) + ")";
+  if (h.final.status == SolveStatus::kCancelled) {
+    Finish(p, z, out);
+    return out;
+  }
+  if (options.polish) {
+    Result r = solver->Solve(original, z, options.solve);
+    ++out.solves;
+    const double before = p.Residual(z) + p.Penalty(z);
+    if (r.ok() && p.Residual(r.x) + p.Penalty(r.x) <= before) z = r.x;
+    out.message += "; polish: " + r.BriefReport();
+    if (!h.completed && r.ok()) out.status = SolveStatus::kSolved;
+  }
+  Finish(p, z, out);
+  return out;
+}
+
+AssignOutcome SolveAssignment(const AssignmentSpec& spec, const AssignOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  spec.Validate();
+  AssignOutcome best;
+  if (auto bad = options.Validate()) {
+    best.status = SolveStatus::kInvalidInput;
+    best.message = *bad;
+    return best;
+  }
+  const AssignmentProblem p(spec);
+  optim::MultiStartOptions mo;
+  mo.starts = options.starts;
+  mo.seed = options.seed;
+  const std::vector<Vec> starts = optim::SampleStarts(p.base(), p.DefaultStart(), mo);
+  int solves = 0;
+  std::vector<double> costs;
+  for (size_t k = 0; k < starts.size(); ++k) {
+    AssignOutcome o = SolveFrom(p, starts[k], options);
+    solves += o.solves;
+    costs.push_back(o.ok() ? o.cost : optim::kInf);
+    const bool better = best.z.size() == 0 || (o.ok() && (!best.ok() || o.cost < best.cost));
+    if (better) {
+      best = std::move(o);
+      best.best_start = static_cast<int>(k);
+    }
+    if (best.status == SolveStatus::kCancelled || best.status == SolveStatus::kInvalidInput) break;
+  }
+  best.solves = solves;
+  best.start_costs = std::move(costs);
+  best.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return best;
+}
+
+}  // namespace ew::assign

@@ -1,0 +1,70 @@
+// Solving an assignment (thesis B Table 2.1): the convex lifted problem at λ = 0 from a start,
+// N_λ warm-started steps of the homotopy map (2.8) up to λ = 1, and the final polish of step 12
+// (a local solve of (2.3) over Γ from the last point). kLocal is the plain local solve of (2.3)
+// from the same start, the comparison of the thesis's central claim. A problem without bilinear
+// terms (the complete assignment of [8, 9], or unknowns no parameter acts on) is linear least
+// squares and is solved once. Solver failures are a status with a message, never NaN.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "assign/assignment_problem.h"
+#include "assign/assignment_spec.h"
+#include "optim/solver.h"
+
+namespace ew::assign {
+
+enum class AssignMethod { kHomotopy, kLocal };
+
+struct AssignOptions {
+  AssignMethod method = AssignMethod::kHomotopy;
+  int homotopy_steps = 11;  // N_λ (thesis B §2.3.5); the result barely depends on it
+  bool polish = true;       // Table 2.1 step 12
+  /// Number of starts: the default start (no modification, unknowns mid-interval) and
+  /// starts − 1 uniform samples in the bounds (seeded, reproducible: optim/multi_start.h); the
+  /// lowest final cost wins.
+  int starts = 1;
+  std::uint64_t seed = 1;
+  /// "auto" (optim::ChooseSolver: Ipopt natively, NLopt SLSQP in WASM) or a backend's name.
+  /// Default SLSQP: on these degenerate zero-residual least squares Ipopt's limited-memory
+  /// Hessian needs hundreds of iterations per step (23 s against 0.1 s on the 5-dof problem), and
+  /// SLSQP is in every build, so native and WASM results agree.
+  std::string solver = "NLopt SLSQP";
+  optim::SolveOptions solve;
+  /// Called after each homotopy step (λ, scaled cost); return false to cancel.
+  std::function<bool(double lambda, double cost)> on_step;
+  std::optional<std::string> Validate() const;
+};
+
+struct AssignOutcome {
+  optim::SolveStatus status = optim::SolveStatus::kSolverError;
+  std::string message;
+  std::string solver;
+  Vec z;                 // the scaled variables of AssignmentProblem
+  Vec x, y;              // modifications (SI) and unknown entries
+  double residual = 0.0; // Σ α_h ‖r_h‖², N²
+  double penalty = 0.0;  // γ Σ (x_r/x_r^U)²
+  double cost = 0.0;     // the optimizer's scaled cost (residual + penalty) / ρ²
+  int homotopy_steps = 0;  // solves along λ (scheduled and halved), of the best start
+  int solves = 0;          // all local solves, all starts
+  int best_start = 0;
+  std::vector<double> start_costs;  // final scaled cost of each start (kInf: failed)
+  double seconds = 0.0;
+  bool ok() const { return status == optim::SolveStatus::kSolved; }
+};
+
+/// The backend named `name` ("auto": the first that supports `problem`); null with `why`.
+std::unique_ptr<optim::Solver> SelectSolver(const std::string& name, const optim::Problem& problem,
+                                            std::string* why);
+
+/// Solves from `start` (scaled z of `problem`) with one method.
+AssignOutcome SolveFrom(const AssignmentProblem& problem, const Vec& start, const AssignOptions& options);
+
+/// Validates the spec (InputError naming the path), then solves from options.starts starts.
+AssignOutcome SolveAssignment(const AssignmentSpec& spec, const AssignOptions& options = {});
+
+}  // namespace ew::assign
