@@ -83,13 +83,17 @@ double DesiredCosine(const TargetSpec& t, const Vec& u) {
   return aa > 0 && bb > 0 ? std::abs(ab) / std::sqrt(aa * bb) : 0.0;
 }
 
-std::vector<MatchedPair> MatchTargets(const AssignmentSpec& spec, const Modes& modes) {
+std::vector<MatchedPair> MatchTargets(const AssignmentSpec& spec, const Modes& modes, double band) {
   std::vector<MatchedPair> out;
   for (const TargetSpec& t : spec.targets) {
     MatchedPair m;
     m.target = t.name;
     m.target_hz = t.frequency_hz;
+    bool any = false;
+    for (int k = 0; k < modes.frequency_hz.size(); ++k)
+      any = any || std::abs(modes.frequency_hz[k] - t.frequency_hz) <= band * t.frequency_hz;
     for (int k = 0; k < modes.frequency_hz.size(); ++k) {
+      if (any && std::abs(modes.frequency_hz[k] - t.frequency_hz) > band * t.frequency_hz) continue;
       const double c = DesiredCosine(t, modes.shapes.col(k));
       const double d = std::abs(modes.frequency_hz[k] - t.frequency_hz);
       // Best cosine; within 1e-9 of it, the nearer frequency.
@@ -131,14 +135,14 @@ Mat FrequencyResponse(const Mat& M, const Mat& K, const std::vector<int>& output
   return H;
 }
 
-AssignmentReport MakeReport(const AssignmentSpec& spec, const Vec& x, double bounds_violation) {
+AssignmentReport MakeReport(const AssignmentSpec& spec, const Vec& x, double bounds_violation, double band) {
   AssignmentReport r;
   r.M = ModifiedMass(spec, x);
   r.K = ModifiedStiffness(spec, x);
   r.original = SolveModes(spec.M, spec.K);
   r.modified = SolveModes(r.M, r.K);
-  r.before = MatchTargets(spec, r.original);
-  r.after = MatchTargets(spec, r.modified);
+  r.before = MatchTargets(spec, r.original, band);
+  r.after = MatchTargets(spec, r.modified, band);
   r.bounds_violation = bounds_violation;
   return r;
 }

@@ -48,8 +48,10 @@ struct MatchedPair {
   Vec vector;
 };
 
-/// For each target the mode with the best cosine (ties: the nearer frequency).
-std::vector<MatchedPair> MatchTargets(const AssignmentSpec& spec, const Modes& modes);
+/// For each target the mode with the best cosine (ties: the nearer frequency) among the modes
+/// within ±band·ω_h of the target (all modes when none is): best cosine alone would match the
+/// feeder's 0.14 Hz bounce on its frame springs, a uniform translation of the tray too.
+std::vector<MatchedPair> MatchTargets(const AssignmentSpec& spec, const Modes& modes, double band = 0.1);
 
 /// |H_ij(f)| with H = [K(1 + iη) − ω² M]⁻¹ (structural damping η for clarity, figure 2.2), rows
 /// `outputs`, one input `input`, at frequencies `hz`: |outputs| × |hz|, in m/N. Massless dofs are
@@ -67,6 +69,7 @@ struct AssignmentReport {
 
 /// The report of x (SI) and the unknown entries' point z of `problem`'s numbering is done by the
 /// caller through AssignmentProblem::BoundsViolation; here from x only.
-AssignmentReport MakeReport(const AssignmentSpec& spec, const Vec& x, double bounds_violation);
+AssignmentReport MakeReport(const AssignmentSpec& spec, const Vec& x, double bounds_violation,
+                            double band = 0.1);
 
 }  // namespace ew::assign
