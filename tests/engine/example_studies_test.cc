@@ -37,6 +37,7 @@ TEST(ExampleStudies, ThreeElementCantileverTable42) { ExpectAllReferencesReprodu
 TEST(ExampleStudies, FiveDofChainTable72) { ExpectAllReferencesReproduced("five_dof.json"); }
 TEST(ExampleStudies, StateSpaceBode) { ExpectAllReferencesReproduced("statespace_bode.json"); }
 TEST(ExampleStudies, OptimizationReferenceProblems) { ExpectAllReferencesReproduced("optimization_reference.json"); }
+TEST(ExampleStudies, PartialAssignment5DofTables22And23) { ExpectAllReferencesReproduced("partial_5dof.json"); }
 
 TEST(ExampleStudies, BlockStudiesRunOnACoarseMesh) {
   // The example's model on a 21 x 41 mesh: the same code path as the full mesh, in milliseconds.

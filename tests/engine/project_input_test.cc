@@ -78,6 +78,10 @@ void ExpectParsesOrReports(const std::string& text, const std::string& what) {
     // (the parse is where bad input must be caught); all other models also run every study.
     if (p.model.kind == ModelKind::kBlockWithHole) return;
     for (const auto& s : p.studies) {
+      // Assignment studies solve a homotopy path (0.1 to 3 s): thousands of damaged variants
+      // would take most of an hour, so they are parsed (and validated) only; their solver
+      // outcomes are tested in assign_*_test.cc.
+      if (s.type == "assign_passive") continue;
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;
     }

@@ -1,0 +1,245 @@
+// Study "assign_passive": eigenstructure assignment by structural modification (thesis B ch. 2–3)
+// on the project's structural model: partial eigenvectors by homotopy optimization, auxiliary
+// subsystems, the complete assignment for comparison. The specification's format is in
+// engine/assign/assign_json.h; the results follow Tables 2.2/2.3 and 3.2/3.3 and figure 2.2.
+#include <cmath>
+
+#include "assign/assign_json.h"
+#include "assign/assignment_problem.h"
+#include "assign/assignment_report.h"
+#include "assign/homotopy_assign.h"
+#include "study/common_settings.h"
+#include "study/registry.h"
+
+namespace ew {
+
+namespace {
+
+using assign::AssignmentSpec;
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    const char* fmt = " (engine/assign/assign_json.h)";
+    s.Add("components", SettingKind::kCustom).Type("array of {type: beam|lumped, beam|network, name}")
+        .DefaultText("none").Doc(std::string("structures appended block-diagonally after the model's free dofs") + fmt);
+    s.Add("auxiliary_dofs", SettingKind::kCustom).Type("array of names").DefaultText("none")
+        .Doc("new dofs of auxiliary subsystems, numbered after the components'").Ref("thesis B eq. (3.2)");
+    s.Add("elements", SettingKind::kCustom).Type("array of {name, mass: dof | spring: [dof, dof|\"ground\"], value, bounds, original}")
+        .DefaultText("none").Doc("point masses (kg) and springs (N/m); value goes into the base system, bounds make the modification a parameter")
+        .Ref("thesis B §2.4, §3.4");
+    s.Add("parameters", SettingKind::kCustom).Type("array of {name, dM, dK, bounds, unit}").DefaultText("none")
+        .Doc("modifiable parameters with explicit symmetric N x N topology matrices (per unit of the parameter)");
+    s.Add("targets", SettingKind::kCustom).Required().Type("array of {name, frequency_hz, weight, entries}")
+        .Doc("desired eigenpairs; an entry is a number (prescribed) or {bounds, desired, complete, shared} (unknown); "
+             "weight alpha_h is dimensionless, the residual is in N^2")
+        .Ref("thesis B eq. (2.2), (2.3)");
+    s.Add("constraints", SettingKind::kCustom).Type("array of {name, coefficients: {parameter: c}, lower, upper}")
+        .DefaultText("none").Doc("linear inequalities on the modifications (SI)").Ref("thesis B eq. (2.1)");
+    s.Add("regularization", SettingKind::kCustom).Type("{gamma, parameters: [names]}").DefaultText("none")
+        .Doc("penalty gamma * sum (x_r / x_r^U)^2 added to the cost").Ref("thesis B §3.4.1");
+    s.Add("mode", SettingKind::kChoice).Choices({"partial", "complete"}).Default("partial")
+        .Doc("complete: every unknown entry prescribed to its \"complete\" value (linear least squares)")
+        .Ref("thesis B Table 2.3, [9]");
+    s.Add("method", SettingKind::kChoice).Choices({"homotopy", "local"}).Default("homotopy")
+        .Doc("homotopy of Table 2.1 (with the final polish) or a plain local solve of (2.3)").Ref("thesis B Table 2.1");
+    s.Add("homotopy_steps", SettingKind::kInteger).Range(2, 1000).Default(11).Doc("N_lambda").Ref("thesis B §2.3.5");
+    s.Add("starts", SettingKind::kInteger).Range(1, 1000).Default(1)
+        .Doc("the default start (no modification, unknowns mid-interval) and random starts in the bounds");
+    s.Add("seed", SettingKind::kInteger).Range(0, double(1LL << 53)).Default(1).Doc("seed of the random starts");
+    s.Add("solver", SettingKind::kChoice).Choices(SolverChoices()).Default("NLopt SLSQP")
+        .Doc("NLP backend (SLSQP is in every build; Ipopt converges slowly on these problems)");
+    s.Add("match_band", SettingKind::kNumber).Range(1e-6, 10).Default(0.1)
+        .Doc("targets are matched by best cosine among the modes within +-band * f of the target");
+    s.Add("frf_input", SettingKind::kInteger).Range(0, 1e9).DefaultText("the last dof of the model")
+        .Doc("dof of the unit force of the frequency responses").Ref("thesis B figure 2.2");
+    s.Add("frf_damping", SettingKind::kNonNegative).Default(0.01).Doc("structural damping eta of the FRFs (for clarity)");
+    s.Add("frf_points", SettingKind::kInteger).Range(16, 20000).Default(600).Doc("frequencies of the FRFs");
+    return s;
+  }();
+  return schema;
+}
+
+std::vector<std::string> DofNames(const io::Project& p, const model::StructuralAnalysis& a) {
+  std::vector<std::string> names;
+  const auto* net = std::get_if<structure::LumpedNetwork>(&p.model.structure->spec);
+  for (long f : a.free_to_full) {
+    if (net && !net->masses[f].name.empty()) names.push_back(net->masses[f].name);
+    else if (p.model.kind == ModelKind::kBeam) names.push_back((f % 2 ? "th" : "w") + std::to_string(f / 2));
+    else names.push_back("q" + std::to_string(f));
+  }
+  return names;
+}
+
+AssignmentSpec ReadSpec(const io::Project& p, const io::JsonReader& s) {
+  if (!p.model.IsStructural())
+    throw InputError(s.path(), "a project whose model is structural (lumped, beam) for an assign_passive study",
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
+  const StudySettings in(Schema(), s, &p.model);
+  const model::StructuralAnalysis& a = p.model.Analysis();
+  AssignmentSpec spec = assign::ReadAssignmentSpec(s, Eigen::MatrixXd(a.matrices.M), Eigen::MatrixXd(a.matrices.K),
+                                                   DofNames(p, a));
+  if (in.Has("frf_input") && in.Integer("frf_input") >= spec.dofs())
+    in.Reader("frf_input").Fail("a dof below " + std::to_string(spec.dofs()));
+  return spec;
+}
+
+Table MatrixTable(const Eigen::MatrixXd& A) {
+  Table t;
+  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
+  for (long i = 0; i < A.rows(); ++i) {
+    std::vector<io::Json> row;
+    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Figure FrfFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep, int input, double eta, int points) {
+  double lo = 1e300, hi = 0;
+  for (const auto& t : spec.targets) {
+    lo = std::min(lo, t.frequency_hz);
+    hi = std::max(hi, t.frequency_hz);
+  }
+  lo *= 0.5;
+  hi *= 1.5;
+  Eigen::VectorXd hz = Eigen::VectorXd::LinSpaced(points, lo, hi);
+  std::vector<int> outputs;
+  for (int j = 0; j < spec.dofs(); ++j) outputs.push_back(j);
+  const Eigen::MatrixXd H0 = assign::FrequencyResponse(spec.M, spec.K, outputs, input, hz, eta);
+  const Eigen::MatrixXd H1 = assign::FrequencyResponse(rep.M, rep.K, outputs, input, hz, eta);
+  Figure f;
+  f.name = "frf";
+  f.title = "Frequency responses H_i," + std::to_string(input) + " before (dashed) and after (solid) the modification";
+  Panel panel;
+  panel.x_label = "Frequency [Hz]";
+  panel.y_label = "|H| [m/N]";
+  panel.y_scale = AxisScale::kLog10;
+  const int shown = std::min(spec.dofs(), 10);
+  for (int i = 0; i < shown; ++i) {
+    for (int after = 0; after < 2; ++after) {
+      Series s;
+      s.label = spec.DofName(i) + (after ? "" : " (original)");
+      s.style = after ? LineStyle::kSolid : LineStyle::kDashed;
+      s.color = i;
+      s.width = after ? 2.0f : 1.0f;
+      const Eigen::MatrixXd& H = after ? H1 : H0;
+      for (int k = 0; k < points; ++k) {
+        s.x.push_back(hz[k]);
+        s.y.push_back(std::max(H(i, k), 1e-300));
+      }
+      panel.series.push_back(std::move(s));
+    }
+  }
+  for (const auto& t : spec.targets) panel.marker_lines.push_back({t.frequency_hz, t.name, -1, ""});
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
+StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& control) {
+  StudyResult r;
+  const io::JsonReader s(study.settings, study.path + ".settings");
+  const StudySettings in(Schema(), s, &p.model);
+  control.Report(0.02, "assembly");
+  const AssignmentSpec partial = ReadSpec(p, s);
+  const bool complete = in.String("mode") == "complete";
+  const AssignmentSpec spec = complete ? partial.Completed(s.path()) : partial;
+  assign::AssignOptions o;
+  o.method = in.String("method") == "local" ? assign::AssignMethod::kLocal : assign::AssignMethod::kHomotopy;
+  o.homotopy_steps = static_cast<int>(in.Integer("homotopy_steps"));
+  o.starts = static_cast<int>(in.Integer("starts"));
+  o.seed = static_cast<std::uint64_t>(in.Integer("seed"));
+  o.solver = in.String("solver");
+  o.on_step = [&](double lambda, double cost) {
+    control.Report(0.05 + 0.85 * lambda, "homotopy, lambda = " + std::to_string(lambda));
+    control.ReportIteration(static_cast<int>(std::lround(lambda * (o.homotopy_steps - 1))), cost, 0.0);
+    return !control.Cancelled();
+  };
+  const assign::AssignOutcome out = assign::SolveAssignment(spec, o);
+  r.log.push_back(out.message);
+  if (out.status == optim::SolveStatus::kCancelled) {
+    r.status = StudyStatus::kCancelled;
+    r.message = "cancelled";
+    return r;
+  }
+  if (!out.ok()) {
+    r.status = StudyStatus::kError;
+    r.message = "assignment did not converge: " + out.message;
+    return r;
+  }
+  const assign::AssignmentProblem prob(spec);
+  // Matching and cosines always on the partial specification's desired entries.
+  const assign::AssignmentReport rep =
+      assign::MakeReport(partial, out.x, prob.BoundsViolation(out.z), in.Number("match_band"));
+  for (size_t h = 0; h < rep.after.size(); ++h) {
+    r.Set("freq_error_hz_" + std::to_string(h + 1), rep.after[h].error_hz);
+    r.Set("frequency_hz_" + std::to_string(h + 1), rep.after[h].frequency_hz);
+    r.Set("cos_" + std::to_string(h + 1), rep.after[h].cosine);
+    r.Set("original_frequency_hz_" + std::to_string(h + 1), rep.before[h].frequency_hz);
+    r.Set("original_cos_" + std::to_string(h + 1), rep.before[h].cosine);
+  }
+  r.Set("residual", out.residual);
+  r.Set("penalty", out.penalty);
+  r.Set("homotopy_steps", out.homotopy_steps);
+  r.Set("bounds_violation_max", rep.bounds_violation);
+  r.Set("removed_dofs", static_cast<double>(rep.modified.removed.size()));
+  r.Set("solve_seconds", out.seconds);
+
+  Table params;
+  params.columns = {"name", "unit", "original", "modification", "lower", "upper"};
+  for (size_t k = 0; k < spec.parameters.size(); ++k) {
+    const auto& q = spec.parameters[k];
+    params.rows.push_back({q.name, q.unit, std::isnan(q.original) ? io::Json("-") : io::Json(q.original), out.x[k],
+                           q.lower, q.upper});
+  }
+  r.tables.emplace_back("parameters", std::move(params));
+  Table pairs;
+  pairs.columns = {"target", "target_hz", "frequency_hz", "error_hz", "cosine", "original_hz", "original_cosine"};
+  for (size_t h = 0; h < rep.after.size(); ++h)
+    pairs.rows.push_back({rep.after[h].target, rep.after[h].target_hz, rep.after[h].frequency_hz, rep.after[h].error_hz,
+                          rep.after[h].cosine, rep.before[h].frequency_hz, rep.before[h].cosine});
+  r.tables.emplace_back("eigenpairs", std::move(pairs));
+  Table vectors;  // one row per dof: desired (or bounds) and obtained entries of each target
+  vectors.columns = {"dof"};
+  for (const auto& m : rep.after) {
+    vectors.columns.push_back(m.target + " desired");
+    vectors.columns.push_back(m.target + " obtained");
+  }
+  const std::vector<Eigen::VectorXd> u = prob.Vectors(out.z);
+  for (int j = 0; j < spec.dofs(); ++j) {
+    std::vector<io::Json> row = {spec.DofName(j)};
+    for (size_t h = 0; h < rep.after.size(); ++h) {
+      const auto& e = partial.targets[h].entries[j];
+      if (e.prescribed) row.push_back(e.value);
+      else row.push_back("[" + optim::FormatNumber(e.lower) + ", " + optim::FormatNumber(e.upper) + "]");
+      row.push_back(rep.after[h].vector.size() ? io::Json(rep.after[h].vector[j]) : io::Json("-"));
+    }
+    vectors.rows.push_back(std::move(row));
+  }
+  r.tables.emplace_back("eigenvectors", std::move(vectors));
+  r.tables.emplace_back("M", MatrixTable(rep.M));
+  r.tables.emplace_back("K", MatrixTable(rep.K));
+  const int input = in.Has("frf_input") ? static_cast<int>(in.Integer("frf_input"))
+                                        : static_cast<int>(p.model.Analysis().free_dofs) - 1;
+  r.figures.push_back(FrfFigure(partial, rep, input, in.Number("frf_damping"), static_cast<int>(in.Integer("frf_points"))));
+  control.Report(1.0, "done");
+  return r;
+}
+
+}  // namespace
+
+StudyType AssignPassiveStudyType() {
+  StudyType t;
+  t.type = "assign_passive";
+  t.description =
+      "Eigenstructure assignment by structural modification: partial eigenvectors by homotopy optimization, "
+      "auxiliary subsystems (thesis B ch. 2-3)";
+  t.figures = {"frf"};
+  t.settings = Schema();
+  t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSpec(p, s); };
+  t.run = Run;
+  return t;
+}
+EW_REGISTER_STUDY_TYPE(AssignPassiveStudyType);
+
+}  // namespace ew
