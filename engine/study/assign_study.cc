@@ -2,6 +2,7 @@
 // on the project's structural model: partial eigenvectors by homotopy optimization, auxiliary
 // subsystems, the complete assignment for comparison. The specification's format is in
 // engine/assign/assign_json.h; the results follow Tables 2.2/2.3 and 3.2/3.3 and figure 2.2.
+#include <algorithm>
 #include <cmath>
 
 #include "assign/assign_json.h"
@@ -49,6 +50,8 @@ const SettingsSchema& Schema() {
     s.Add("seed", SettingKind::kInteger).Range(0, double(1LL << 53)).Default(1).Doc("seed of the random starts");
     s.Add("solver", SettingKind::kChoice).Choices(SolverChoices()).Default("NLopt SLSQP")
         .Doc("NLP backend (SLSQP is in every build; Ipopt converges slowly on these problems)");
+    s.Add("success_residual", SettingKind::kNonNegative).Unit("N^2").DefaultText("(1 + 1e-3) x the best start's")
+        .Doc("with starts > 1: a start succeeds when its final residual + penalty is at most this (success_rate)");
     s.Add("match_band", SettingKind::kNumber).Range(1e-6, 10).Default(0.1)
         .Doc("targets are matched by best cosine among the modes within +-band * f of the target");
     s.Add("frf_input", SettingKind::kInteger).Range(0, 1e9).DefaultText("the last dof of the model")
@@ -184,6 +187,24 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.Set("bounds_violation_max", rep.bounds_violation);
   r.Set("removed_dofs", static_cast<double>(rep.modified.removed.size()));
   r.Set("solve_seconds", out.seconds);
+  if (out.start_costs.size() > 1) {
+    // Success rate over the starts (the thesis's central claim, measured: docs/validation_notes).
+    const double rho2 = prob.residual_scale() * prob.residual_scale();
+    std::vector<double> f;
+    for (double c : out.start_costs) f.push_back(c * rho2);
+    const double best = *std::min_element(f.begin(), f.end());
+    const double limit = in.Has("success_residual") ? in.Number("success_residual") : best * (1 + 1e-3) + 1e-12 * rho2;
+    int ok = 0;
+    for (double v : f) ok += v <= limit;
+    std::vector<double> sorted = f;
+    std::sort(sorted.begin(), sorted.end());
+    r.Set("starts", static_cast<double>(f.size()));
+    r.Set("success_rate", static_cast<double>(ok) / f.size());
+    r.Set("best_start_residual", best);
+    r.Set("median_start_residual", std::isfinite(sorted[sorted.size() / 2]) ? sorted[sorted.size() / 2] : -1.0);
+    r.log.push_back("starts: " + std::to_string(ok) + " of " + std::to_string(f.size()) +
+                    " reach a residual <= " + optim::FormatNumber(limit) + " N^2");
+  }
 
   Table params;
   params.columns = {"name", "unit", "original", "modification", "lower", "upper"};

@@ -10,6 +10,7 @@
 #include "assign/assignment_report.h"
 #include "assign/homotopy_assign.h"
 #include "assign/thesis_b_problems.h"
+#include "optim/multi_start.h"
 
 namespace ew::assign {
 namespace {
@@ -163,6 +164,47 @@ TEST(AssignAuxiliary, Example2AgainstThePrintedDesign) {
   EXPECT_GE(rep.after[0].cosine, 0.997);
   EXPECT_GE(rep.after[1].cosine, 0.9999);
   EXPECT_LE(rep.bounds_violation, 1e-6);
+}
+
+}  // namespace
+}  // namespace ew::assign
+
+namespace ew::assign {
+namespace {
+
+// The thesis's central claim (§2.3.1: homotopy boosts the attainment of the global optimum),
+// measured from the same starts (seed 1). Found over 20 starts (assign_success_rate_*.json,
+// docs/validation_notes): on the 5-dof problem, which has exact solutions, the plain local solve
+// succeeds from 20 of 20 starts and the homotopy from 18; on Example 2 the homotopy from 16 and
+// the local solve from 3. Here the first 6 starts of each.
+struct Rates {
+  int homotopy = 0, local = 0;
+};
+Rates SuccessRates(const AssignmentSpec& s, int starts, double limit) {
+  const AssignmentProblem p(s);
+  optim::MultiStartOptions mo;
+  mo.starts = starts;
+  Rates r;
+  for (const Vec& z0 : optim::SampleStarts(p.base(), p.DefaultStart(), mo)) {
+    AssignOptions o;
+    const AssignOutcome h = SolveFrom(p, z0, o);
+    o.method = AssignMethod::kLocal;
+    const AssignOutcome l = SolveFrom(p, z0, o);
+    r.homotopy += h.ok() && h.residual <= limit;
+    r.local += l.ok() && l.residual <= limit;
+  }
+  return r;
+}
+
+TEST(AssignHomotopy, SuccessRateAgainstAPlainLocalSolve) {
+  const Rates five = SuccessRates(FiveDofPartial(), 6, 1e-3);
+  const Rates ex2 = SuccessRates(AuxiliaryExample2(), 6, 3.49e7);
+  std::printf("success of 6 starts: 5-dof homotopy %d, local %d; example 2 homotopy %d, local %d\n", five.homotopy,
+              five.local, ex2.homotopy, ex2.local);
+  EXPECT_GE(five.homotopy, 5);
+  EXPECT_GE(five.local, 5);
+  EXPECT_GE(ex2.homotopy, 4);
+  EXPECT_GT(ex2.homotopy, ex2.local);
 }
 
 }  // namespace

@@ -38,6 +38,9 @@ TEST(ExampleStudies, FiveDofChainTable72) { ExpectAllReferencesReproduced("five_
 TEST(ExampleStudies, StateSpaceBode) { ExpectAllReferencesReproduced("statespace_bode.json"); }
 TEST(ExampleStudies, OptimizationReferenceProblems) { ExpectAllReferencesReproduced("optimization_reference.json"); }
 TEST(ExampleStudies, PartialAssignment5DofTables22And23) { ExpectAllReferencesReproduced("partial_5dof.json"); }
+TEST(ExampleStudies, FeederTable24) { ExpectAllReferencesReproduced("feeder_39dof.json"); }
+TEST(ExampleStudies, AuxiliaryExample1Tables32And33) { ExpectAllReferencesReproduced("auxiliary_ex1.json"); }
+TEST(ExampleStudies, AuxiliaryExample2Tables35And36) { ExpectAllReferencesReproduced("auxiliary_ex2.json"); }
 
 TEST(ExampleStudies, BlockStudiesRunOnACoarseMesh) {
   // The example's model on a 21 x 41 mesh: the same code path as the full mesh, in milliseconds.
