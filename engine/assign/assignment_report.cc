@@ -123,14 +123,32 @@ Mat FrequencyResponse(const Mat& M, const Mat& K, const std::vector<int>& output
                       const Vec& hz, double eta) {
   using C = std::complex<double>;
   const int n = static_cast<int>(M.rows());
-  Mat H(outputs.size(), hz.size());
-  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
-  f[input] = 1.0;
+  // Dofs without mass and connection (an auxiliary dof not added, or removed) would make the
+  // dynamic stiffness singular: they respond with 0 and are left out of the solve.
+  std::vector<int> keep(n, -1);
+  int nk = 0;
+  for (int j = 0; j < n; ++j)
+    if (M.row(j).cwiseAbs().maxCoeff() > 0 || K.row(j).cwiseAbs().maxCoeff() > 0) keep[j] = nk++;
+  Mat H = Mat::Zero(outputs.size(), hz.size());
+  if (input < 0 || input >= n || keep[input] < 0) return H;
+  Mat Mk(nk, nk), Kk(nk, nk);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (keep[i] >= 0 && keep[j] >= 0) {
+        Mk(keep[i], keep[j]) = M(i, j);
+        Kk(keep[i], keep[j]) = K(i, j);
+      }
+  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(nk);
+  f[keep[input]] = 1.0;
   for (int k = 0; k < hz.size(); ++k) {
     const double w = 2 * M_PI * hz[k];
-    const Eigen::MatrixXcd D = K.cast<C>() * C(1.0, eta) - (w * w) * M.cast<C>();
-    const Eigen::VectorXcd q = D.partialPivLu().solve(f);
-    for (size_t i = 0; i < outputs.size(); ++i) H(i, k) = std::abs(q[outputs[i]]);
+    const Eigen::MatrixXcd D = Kk.cast<C>() * C(1.0, eta) - (w * w) * Mk.cast<C>();
+    const Eigen::VectorXcd q = D.fullPivLu().solve(f);
+    for (size_t i = 0; i < outputs.size(); ++i) {
+      const int o = outputs[i];
+      const double v = o >= 0 && o < n && keep[o] >= 0 ? std::abs(q[keep[o]]) : 0.0;
+      H(i, k) = std::isfinite(v) ? v : 0.0;
+    }
   }
   return H;
 }

@@ -54,8 +54,8 @@ struct MatchedPair {
 std::vector<MatchedPair> MatchTargets(const AssignmentSpec& spec, const Modes& modes, double band = 0.1);
 
 /// |H_ij(f)| with H = [K(1 + iη) − ω² M]⁻¹ (structural damping η for clarity, figure 2.2), rows
-/// `outputs`, one input `input`, at frequencies `hz`: |outputs| × |hz|, in m/N. Massless dofs are
-/// fine here (K + ... stays invertible unless a dof is free).
+/// `outputs`, one input `input`, at frequencies `hz`: |outputs| × |hz|, in m/N. Dofs without mass
+/// and stiffness (auxiliary dofs not added) respond with 0.
 Mat FrequencyResponse(const Mat& M, const Mat& K, const std::vector<int>& outputs, int input,
                       const Vec& hz, double eta = 0.01);
 

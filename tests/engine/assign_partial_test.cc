@@ -109,6 +109,31 @@ TEST(AssignPartial, CompleteAssignmentBesideIt) {
               full9.after[0].frequency_hz, full9.after[1].frequency_hz, full9.after[0].cosine, full9.after[1].cosine);
 }
 
+TEST(AssignPartial, FrequencyResponsePeaksAtTheAssignedFrequencies) {
+  // Figure 2.2: |H_i,5| of the modified system peaks at 50 and 60 Hz, the original's do not.
+  const AssignmentSpec s = FiveDofPartial();
+  const AssignOutcome o = SolveAssignment(s);
+  ASSERT_TRUE(o.ok()) << o.message;
+  const Mat M = ModifiedMass(s, o.x), K = ModifiedStiffness(s, o.x);
+  const Vec hz = Vec::LinSpaced(2001, 40.0, 70.0);  // 0.015 Hz apart
+  const Mat H = FrequencyResponse(M, K, {4}, 4, hz, 1e-3), H0 = FrequencyResponse(s.M, s.K, {4}, 4, hz, 1e-3);
+  ASSERT_TRUE(H.allFinite());
+  auto peak_near = [&](const Mat& A, double f) {
+    int best = 0;
+    for (int k = 0; k < hz.size(); ++k)
+      if (std::abs(hz[k] - f) < 2.0 && (std::abs(hz[best] - f) >= 2.0 || A(0, k) > A(0, best))) best = k;
+    return hz[best];
+  };
+  EXPECT_NEAR(peak_near(H, 50.0), 50.0, 0.02);
+  EXPECT_NEAR(peak_near(H, 60.0), 60.0, 0.02);
+  EXPECT_GT(std::abs(peak_near(H0, 50.0) - 50.0), 1.0);  // the original misses the targets
+  // A system with auxiliary dofs not (yet) connected: finite responses, zero on those dofs.
+  const AssignmentSpec aux = AuxiliaryExample1(false);
+  const Mat Ha = FrequencyResponse(aux.M, aux.K, {0, 5}, 4, hz, 1e-3);
+  EXPECT_TRUE(Ha.allFinite());
+  EXPECT_EQ(Ha.row(1).cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(AssignPartial, InconsistentSpecificationsAreRefused) {
   const auto message = [](const AssignmentSpec& s) {
     try {
