@@ -1,0 +1,82 @@
+// The assignment result view (study "assign_passive", thesis B Tables 2.2/2.3 and 3.2/3.3): the
+// modifiable parameters with their original values, modifications and bounds, and per target the
+// desired and obtained frequency, its error and the cosine on the desired entries, beside the
+// unmodified system's matched mode. Registered as the "Assignment" tab of the Study results
+// window; the FRFs before and after (figure "frf") are in the generic figure tabs.
+#include <imgui.h>
+
+#include <string>
+
+#include "views/study_view.h"
+
+namespace ew::ui {
+
+namespace {
+
+const Table* FindTable(const StudyResult& r, const std::string& name) {
+  for (const auto& [n, t] : r.tables)
+    if (n == name) return &t;
+  return nullptr;
+}
+
+void CellValue(const io::Json& v, const char* fmt) {
+  ImGui::TableNextColumn();
+  if (v.is_number()) ImGui::Text(fmt, v.get<double>());
+  else if (v.is_string()) ImGui::TextUnformatted(v.get<std::string>().c_str());
+  else ImGui::TextDisabled("-");
+}
+
+// Draws `t` with the given column formats (one per column; strings are shown as they are).
+void DrawTable(const char* id, const Table& t, const std::vector<const char*>& formats) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX;
+  if (!ImGui::BeginTable(id, static_cast<int>(t.columns.size()), flags)) return;
+  for (const std::string& c : t.columns) ImGui::TableSetupColumn(c.c_str());
+  ImGui::TableHeadersRow();
+  for (const auto& row : t.rows) {
+    ImGui::TableNextRow();
+    for (size_t j = 0; j < row.size(); ++j) CellValue(row[j], j < formats.size() ? formats[j] : "%.6g");
+  }
+  ImGui::EndTable();
+}
+
+bool DrawAssignSummary(const StudyResult& r) {
+  if (r.study_type != "assign_passive") return false;
+  ImGui::TextWrapped("min sum_h alpha_h ||[w_h^2 (M + dM(x)) - (K + dK(x))] u_h(y)||^2 over the feasible set "
+                     "(thesis B eq. (2.3)), by homotopy over lambda (Table 2.1). Targets are matched to the mode "
+                     "with the best cosine on the desired entries.");
+  const double* res = r.Find("residual");
+  const double* steps = r.Find("homotopy_steps");
+  const double* viol = r.Find("bounds_violation_max");
+  if (res && steps && viol)
+    ImGui::Text("residual %.4g N^2, %.0f homotopy solves, bounds violation %.2g", *res, *steps, *viol);
+  if (const double* rate = r.Find("success_rate"))
+    ImGui::Text("success over %.0f starts: %.0f %%", *r.Find("starts"), 100 * *rate);
+  if (const Table* t = FindTable(r, "eigenpairs")) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Eigenpairs (Tables 2.3, 3.3)");
+    DrawTable("assign_eigenpairs", *t, {"%s", "%.2f", "%.4f", "%+.4f", "%.5f", "%.4f", "%.5f"});
+  }
+  if (const Table* t = FindTable(r, "parameters")) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Modifications (Tables 2.2, 2.4, 3.2, 3.5)");
+    DrawTable("assign_parameters", *t, {"%s", "%s", "%.6g", "%+.6g", "%.6g", "%.6g"});
+  }
+  if (const Table* t = FindTable(r, "eigenvectors")) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Eigenvectors: desired (value or bounds) and obtained");
+    DrawTable("assign_vectors", *t, {"%s"});
+  }
+  return true;
+}
+
+class AssignSummaryView final : public StudyView {
+ public:
+  bool Serves(const std::string& type) const override { return type == "assign_passive"; }
+  const char* result_tab() const override { return "Assignment"; }
+  void DrawResultTab(const StudyResult& r) override { DrawAssignSummary(r); }
+};
+EW_REGISTER_STUDY_VIEW(AssignSummaryView);
+
+}  // namespace
+
+}  // namespace ew::ui
