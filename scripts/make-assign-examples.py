@@ -128,6 +128,8 @@ s2 = {"name": "regularized", "type": "assign_passive",
     "freq_error_hz_2": ref(0.17, 0.005, src + ": 60.17 Hz (printed to 0.01 Hz)"),
     "cos_1": ref(0.9998, 5e-5, src + ": cosine 0.9998"),
     "cos_2": ref(0.9999, 5e-5, src + ": cosine 0.9999"),
+    "removed_dofs": ref(1, 0, "thesis B Table 3.2: m7, k17, k67 = 0, so dof m7 is not added"),
+    "penalty": ref(0.0, 1e-9, "thesis B Table 3.2: m7, k17, k67 = 0"),
     "bounds_violation_max": ref(0.0, 1e-6, "thesis B Table 3.2: bounds and total mass <= 20 kg")}}
 dump(ROOT + "/assets/examples/auxiliary_ex1.json", project(
   "Auxiliary subsystems, Example 1 (thesis B Tables 3.1-3.3)",

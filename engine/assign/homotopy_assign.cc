@@ -1,6 +1,7 @@
 #include "assign/homotopy_assign.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "optim/homotopy.h"
 #include "optim/multi_start.h"
@@ -45,6 +46,29 @@ void Finish(const AssignmentProblem& p, const Vec& z, AssignOutcome& out) {
   out.residual = p.Residual(z);
   out.penalty = p.Penalty(z);
   out.cost = (out.residual + out.penalty) / (p.residual_scale() * p.residual_scale());
+}
+
+// Sets the scaled modifications near a zero bound to 0 if the cost barely changes.
+void Snap(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std::string& message) {
+  if (!(options.snap_fraction > 0)) return;
+  const Vec lo = p.base().lower_bounds(), hi = p.base().upper_bounds();
+  Vec snapped = z;
+  int count = 0;
+  for (int r = 0; r < p.nx(); ++r) {
+    const bool zero_bound = lo[r] == 0.0 || hi[r] == 0.0;
+    if (zero_bound && z[r] != 0.0 && std::abs(z[r]) <= options.snap_fraction * (hi[r] - lo[r])) {
+      snapped[r] = 0.0;
+      ++count;
+    }
+  }
+  if (count == 0) return;
+  const double before = p.Residual(z) + p.Penalty(z), after = p.Residual(snapped) + p.Penalty(snapped);
+  const double floor = 1e-20 * p.residual_scale() * p.residual_scale();  // an exact assignment
+  if (after <= before * (1 + options.snap_cost_increase) + floor && p.BoundsViolation(snapped) <= 1e-9) {
+    z = snapped;
+    message += "; " + std::to_string(count) + " modification(s) within " + optim::FormatNumber(options.snap_fraction) +
+               " of their range from 0 set to 0";
+  }
 }
 
 }  // namespace
@@ -122,6 +146,7 @@ AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& start, const Assi
     out.message += "; polish: " + r.BriefReport();
     if (!h.completed && r.ok()) out.status = SolveStatus::kSolved;
   }
+  Snap(p, options, z, out.message);
   Finish(p, z, out);
   return out;
 }

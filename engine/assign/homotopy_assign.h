@@ -24,6 +24,11 @@ struct AssignOptions {
   AssignMethod method = AssignMethod::kHomotopy;
   int homotopy_steps = 11;  // N_λ (thesis B §2.3.5); the result barely depends on it
   bool polish = true;       // Table 2.1 step 12
+  /// After the polish, modifications within snap_fraction of their range from a zero bound are
+  /// set to 0 ("a parameter driven to zero removes its element", thesis B §3.4.1) when that
+  /// raises the cost by at most snap_cost_increase (relative); 0 disables.
+  double snap_fraction = 1e-3;
+  double snap_cost_increase = 1e-4;
   /// Number of starts: the default start (no modification, unknowns mid-interval) and
   /// starts − 1 uniform samples in the bounds (seeded, reproducible: optim/multi_start.h); the
   /// lowest final cost wins.

@@ -117,15 +117,19 @@ TEST(AssignAuxiliary, Example1AgainstThePrintedDesigns) {
     EXPECT_LE(o.residual + o.penalty, printed * (1 + 1e-3));
     // Table 3.3: |errors| 0.00 / 0.27 Hz and cosines 0.9999 / 1.0000 without regularization;
     // with it 0.02 / 0.17 Hz and 0.9998 / 0.9999. Reached: 0.004 / 0.16 Hz, 0.99993 / 0.99992;
-    // regularized 0.023 / 0.167 Hz (the printed design rebuilt: 0.021 / 0.167), 0.99982 / 0.99992.
+    // regularized 0.022 / 0.167 Hz (the printed design rebuilt: 0.021 / 0.167), 0.99982 / 0.99992.
     EXPECT_LE(std::abs(rep.after[0].error_hz), reg ? 0.025 : 0.005);
     EXPECT_LE(std::abs(rep.after[1].error_hz), reg ? 0.17 : 0.27);
     EXPECT_GE(rep.after[0].cosine, reg ? 0.99975 : 0.99985);
     EXPECT_GE(rep.after[1].cosine, 0.99985);
     EXPECT_LE(rep.bounds_violation, 1e-6);
     // Regularized: m7, k17, k67 driven to zero, which removes dof m7 (every connection ~0).
-    if (reg)
-      for (int r : {1, 6, 7}) EXPECT_LE(std::abs(o.x[r]), 1e-3 * s.parameters[r].upper) << s.parameters[r].name;
+    // The solver leaves them at 9e-5 kg, 18 N/m and 0 (within 4e-4 of their ranges); the snap
+    // sets them to 0 at no cost, so they are exactly zero and dof m7 is removed.
+    if (reg) {
+      for (int r : {1, 6, 7}) EXPECT_EQ(o.x[r], 0.0) << s.parameters[r].name;
+      EXPECT_EQ(rep.modified.removed, std::vector<int>{6});
+    }
   }
 }
 
