@@ -1,5 +1,6 @@
 #include "assign/assign_json.h"
 
+#include <cstdio>
 #include <map>
 
 #include "core/input_error.h"
@@ -172,9 +173,21 @@ AssignmentSpec ReadAssignmentSpec(const JsonReader& in, const Eigen::MatrixXd& M
       const JsonReader coef = c.Required("coefficients");
       if (!coef.IsObject()) coef.Fail("an object {parameter name: coefficient}");
       for (const auto& [key, v] : coef.value().items()) {
+        const double value = coef.Required(key).Number();
         auto it = param_index.find(key);
-        if (it == param_index.end()) coef.Required(key).Fail("the name of a modifiable parameter");
-        lc.terms.push_back({it->second, -1, -1, coef.Required(key).Number()});
+        if (it != param_index.end()) {
+          lc.terms.push_back({it->second, -1, -1, value});
+          continue;
+        }
+        // An unknown eigenvector entry: "targets[h].entries[j]" (eq. (2.1) constrains [x; y]).
+        int h = -1, j = -1;
+        char tail = 0;
+        if (std::sscanf(key.c_str(), "targets[%d].entries[%d]%c", &h, &j, &tail) == 2 && h >= 0 && j >= 0 &&
+            h < static_cast<int>(spec.targets.size()) && j < spec.dofs() && !spec.targets[h].entries[j].prescribed) {
+          lc.terms.push_back({-1, h, j, value});
+          continue;
+        }
+        coef.Required(key).Fail("the name of a modifiable parameter or \"targets[h].entries[j]\" of an unknown entry");
       }
       if (auto lo = c.Optional("lower")) lc.lower = lo->Number();
       if (auto hi = c.Optional("upper")) lc.upper = hi->Number();

@@ -17,6 +17,8 @@
 //                                  "shared": "zcw"}, {"value": 0.05}, ...]}]
 //   "constraints": [{"name": "total added mass", "coefficients": {"m6": 1, ...},
 //                    "lower": ..., "upper": 20}]
+//       coefficients of modifiable parameters (by name, SI) and of unknown entries (by
+//       "targets[h].entries[j]")
 //   "regularization": {"gamma": 1e9, "parameters": ["m7", "k17", "k67"]}
 // A dof is an index (0-based: the model's free dofs, the components', the auxiliary ones) or the
 // name of an auxiliary dof. Every mistake is an InputError naming its path.

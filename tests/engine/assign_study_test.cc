@@ -53,6 +53,30 @@ TEST(AssignStudy, BadSpecificationsNameThePath) {
   EXPECT_EQ(LoadError(d), at + "elements[0].mass: expected an integer in [0, 4], got 7");
 }
 
+TEST(AssignStudy, ConstraintsOnUnknownEntriesHold) {
+  // Eq. (2.1) constrains [x; y]: u_{1,2} + u_{1,4} <= -0.5 (both unknown) moves Table 2.3's
+  // unassigned entries, the assignment stays exact on dofs 1, 3, 5.
+  io::Json d = Example();
+  d["studies"][0]["settings"]["constraints"] = {
+      {{"name", "entries"}, {"coefficients", {{"targets[0].entries[1]", 1.0}, {"targets[0].entries[3]", 1.0}}},
+       {"upper", -0.5}}};
+  d["studies"][0].erase("validation");
+  const io::Project p = ParseProject(d.dump(), "assign test");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << r.message;
+  EXPECT_LE(*r.Find("bounds_violation_max"), 1e-6);
+  const Table* v = nullptr;
+  for (const auto& [name, t] : r.tables)
+    if (name == "eigenvectors") v = &t;
+  ASSERT_NE(v, nullptr);
+  // Column 2 is mode 1's obtained vector (scaled to the desired entries).
+  EXPECT_LE(v->rows[1][2].get<double>() + v->rows[3][2].get<double>(), -0.5 + 1e-4);
+  EXPECT_GT(*r.Find("cos_1"), 0.9999);
+  d["studies"][0]["settings"]["constraints"][0]["coefficients"] = {{"targets[0].entries[0]", 1.0}};
+  EXPECT_EQ(LoadError(d), "studies[0].settings.constraints[0].coefficients.targets[0].entries[0]: expected the name of "
+                          "a modifiable parameter or \"targets[h].entries[j]\" of an unknown entry, got 1.0");
+}
+
 TEST(AssignStudy, ResultsCarryTheTablesAndMatrices) {
   const io::Project p = ParseProject(Example().dump(), "assign test");
   const StudyResult r = RunStudy(p, *p.FindStudy("partial"), {});
