@@ -15,6 +15,11 @@ namespace ew::optim {
 #ifndef EIGENWORK_HAVE_IPOPT
 
 bool IpoptSolver::available() const { return false; }
+std::string IpoptSolver::unavailable_reason() const {
+  return "Ipopt is not in this build: its linear solver MUMPS (the only one Debian's Ipopt 3.11 "
+         "can use; HSL MA27/MA57, Pardiso and WSMP are not in Debian) is Fortran 90, and "
+         "Emscripten has no Fortran compiler";
+}
 Support IpoptSolver::Supports(const Problem&) const {
   return {false, "Ipopt is not compiled into this build (it needs a Fortran linear solver, absent "
                  "from the WASM build)"};
@@ -161,6 +166,7 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
 }  // namespace
 
 bool IpoptSolver::available() const { return true; }
+std::string IpoptSolver::unavailable_reason() const { return ""; }
 
 Support IpoptSolver::Supports(const Problem& problem) const {
   return detail::NlpSupport(problem, name());

@@ -10,6 +10,9 @@ class IpoptSolver final : public Solver {
  public:
   std::string name() const override { return "Ipopt"; }
   bool available() const override;
+  /// In the WASM build: Ipopt's sparse linear solver is Fortran (docs/optim.md, "Ipopt in the
+  /// browser").
+  std::string unavailable_reason() const override;
   /// Smooth and linear costs, bounds, linear and nonlinear constraints; no LMIs.
   Support Supports(const Problem& problem) const override;
 

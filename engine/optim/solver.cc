@@ -100,6 +100,16 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
   return finish();
 }
 
+std::string Solver::unavailable_reason() const {
+  return available() ? "" : name() + " is not compiled into this build";
+}
+
+std::unique_ptr<Solver> FindSolver(const std::string& name) {
+  for (auto& s : AllSolvers())
+    if (s->name() == name) return std::move(s);
+  return nullptr;
+}
+
 std::vector<std::unique_ptr<Solver>> AllSolvers() {
   std::vector<std::unique_ptr<Solver>> all;
   all.push_back(std::make_unique<CsdpSolver>());

@@ -73,6 +73,9 @@ class Solver {
   virtual std::string name() const = 0;
   /// False for a stub of a backend compiled out of this build.
   virtual bool available() const = 0;
+  /// Why this backend is missing from this build ("" when available): what a stub says to a
+  /// user who asked for it by name.
+  virtual std::string unavailable_reason() const;
   /// Whether this backend accepts the problem's features; explains the first one it does not.
   virtual Support Supports(const Problem& problem) const = 0;
   /// Validates options, problem and x0 (→ kInvalidInput naming the field), checks support, then
@@ -87,6 +90,9 @@ class Solver {
 
 /// Every backend of this build, stubs included, in order of preference.
 std::vector<std::unique_ptr<Solver>> AllSolvers();
+/// The backend named `name` (as Solver::name() spells it; a stub if compiled out), null for a
+/// name no backend has.
+std::unique_ptr<Solver> FindSolver(const std::string& name);
 /// The first available backend that supports the problem; null (with `why` filled with each
 /// backend's explanation) when none does.
 std::unique_ptr<Solver> ChooseSolver(const Problem& problem, std::string* why = nullptr);
