@@ -7,6 +7,8 @@ file(GLOB EW_UI_VIEWS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cc)
 add_library(ew_ui_lib STATIC app.cc figure_view.cc job.cc mode_shape_view.cc structure_editor.cc plot/plot.cc
             platform_common.cc ${EW_UI_VIEWS}
             $<IF:$<BOOL:${EIGENWORK_WASM}>,platform_web.cc,platform_native.cc>)
+# Browser input and the tests' view of the UI state (issue 14).
+target_sources(ew_ui_lib PRIVATE wheel_input.cc ui_probes.cc widget_sizes.cc study_names.cc backend_note.cc)
 target_include_directories(ew_ui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(ew_ui_lib SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(ew_ui_lib PUBLIC ew_engine ew_imgui)

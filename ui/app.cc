@@ -10,7 +10,9 @@
 
 #include "core/input_error.h"
 #include "core/versions.h"
+#include "backend_note.h"
 #include "platform.h"
+#include "study_names.h"
 
 namespace ew::ui {
 
@@ -292,17 +294,17 @@ void App::PollJobs() {
       if (!h.series.empty()) last_solve_ = std::move(h);
     }
     jobs_.erase(jobs_.begin() + i);
-    for (const auto& line : r.log) Log(LogLevel::kInfo, name + ": " + line);
-    const bool internal = name.rfind("__", 0) == 0;  // the views' own studies
-    if (r.status == StudyStatus::kOk && internal) {
+    const std::string shown = StudyDisplayName(name);  // never an internal "__" name
+    for (const auto& line : r.log) Log(LogLevel::kInfo, shown + ": " + line);
+    if (r.status == StudyStatus::kOk && IsInternalStudy(name)) {
       // no log line for routine view updates
     } else if (r.status == StudyStatus::kOk) {
       char buf[64];
       std::snprintf(buf, sizeof buf, " (%.3f s)", r.wall_seconds);
-      Log(LogLevel::kInfo, "study " + name + " finished" + buf);
+      Log(LogLevel::kInfo, "study " + shown + " finished" + buf);
     } else {
       Log(r.status == StudyStatus::kCancelled ? LogLevel::kWarning : LogLevel::kError,
-          "study " + name + " " + ToString(r.status) + ": " + r.message);
+          "study " + shown + " " + ToString(r.status) + ": " + r.message);
     }
     results_[name] = std::move(r);
     for (auto it = figure_states_.begin(); it != figure_states_.end();)
@@ -419,7 +421,9 @@ void App::Frame() {
   for (auto& slot : views_)
     if (slot.open && slot.view->panel_title()) StudyPanelWindow(slot);
   if (show_about_) AboutWindow();
-  if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
+#ifndef NDEBUG
+  if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);  // a developer's reference, not for users
+#endif
   FileDialog();
 }
 
@@ -497,8 +501,11 @@ void App::MenuBar() {
       ImGui::MenuItem(title.c_str(), nullptr, shown);
       Mark("View>" + title);
     }
+#ifndef NDEBUG
     ImGui::Separator();
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
+    Mark("View>ImGui demo");
+#endif
     ImGui::EndMenu();
   }
   if (menu("Help", "Help")) {
@@ -538,6 +545,7 @@ void App::ProjectPanel() {
     ImGui::TableSetupColumn("status");
     ImGui::TableSetupColumn("");
     ImGui::TableHeadersRow();
+    std::string use_alternative;  // a study switched to an available backend (applied below)
     for (const auto& s : project_->studies) {
       ImGui::PushID(s.name.c_str());
       ImGui::TableNextRow();
@@ -553,13 +561,18 @@ void App::ProjectPanel() {
       StudyRun* run = FindJob(s.name);
       Job* running = run ? run->job.get() : nullptr;
       const StudyResult* r = ResultOf(s.name);
+      const std::optional<MissingBackend> missing = running ? std::nullopt : FindMissingBackend(s);
       if (running) ImGui::ProgressBar((float)running->Progress(), ImVec2(-1, 0));
+      else if (missing) MissingBackendNote(*missing), Mark("Studies>" + s.name + ">needs " + missing->backend);
       else if (r) ImGui::TextColored(r->status == StudyStatus::kOk ? ImVec4(0.1f, 0.5f, 0.1f, 1) : ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", ToString(r->status));
       else ImGui::TextDisabled("-");
       ImGui::TableNextColumn();
       if (running) {
         if (ImGui::SmallButton("Cancel")) running->Cancel();
         Mark("Studies>" + s.name + ">Cancel");
+      } else if (missing) {
+        if (UseAlternativeButton(*missing)) use_alternative = s.name;
+        Mark("Studies>" + s.name + ">" + UseAlternativeLabel(*missing));
       } else {
         if (ImGui::SmallButton("Run")) {
           StartStudy(s.name);
@@ -571,6 +584,14 @@ void App::ProjectPanel() {
       ImGui::PopID();
     }
     ImGui::EndTable();
+    // After the table: applying the settings replaces the project's list of studies.
+    const StudySpec* spec = use_alternative.empty() ? nullptr : project_->FindStudy(use_alternative);
+    if (auto m = spec ? FindMissingBackend(*spec) : std::nullopt;
+        m && ApplyStudySettings(use_alternative, WithAlternativeBackend(spec->settings, *m)).empty()) {
+      StartStudy(use_alternative);
+      selected_study_ = use_alternative;
+      show_results_ = true;
+    }
   }
   ImGui::Separator();
   if (ImGui::CollapsingHeader("Project file (JSON)", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -713,11 +734,11 @@ void App::SolverPanel() {
   SolverHistory live;
   for (const auto& run : jobs_) {
     ImGui::PushID(run.name.c_str());
-    ImGui::Text("%s (%s)", run.name.c_str(), run.type.c_str());
+    ImGui::Text("%s (%s)", StudyDisplayName(run.name).c_str(), run.type.c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("Cancel")) {
       run.job->Cancel();
-      Log(LogLevel::kWarning, "cancel requested for " + run.name);
+      Log(LogLevel::kWarning, "cancel requested for " + StudyDisplayName(run.name));
     }
     Mark("Solver progress>" + run.name + ">Cancel");
     ImGui::ProgressBar((float)run.job->Progress(), ImVec2(-1, 0), run.job->Stage().c_str());
@@ -727,7 +748,7 @@ void App::SolverPanel() {
   const SolverHistory& h = live.series.empty() ? last_solve_ : live;
   if (!h.series.empty()) {
     const IterationSeries& p = h.series;
-    ImGui::Text("%s: %s, %zu iterations, cost %.10g, infeasibility %.3g", h.study.c_str(), h.status.c_str(),
+    ImGui::Text("%s: %s, %zu iterations, cost %.10g, infeasibility %.3g", StudyDisplayName(h.study).c_str(), h.status.c_str(),
                 p.total(), p.cost.back(), p.infeasibility.back());
     if (p.dropped > 0) {
       ImGui::SameLine();

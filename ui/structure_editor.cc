@@ -14,6 +14,7 @@
 #include "io/model_edits.h"
 #include "structure/structure_json.h"
 #include "study/study.h"
+#include "widget_sizes.h"
 
 namespace ew::ui {
 
@@ -486,7 +487,7 @@ void StructureEditor::BlockEditor() {
   const char* current = "custom";
   for (const auto& pr : kPresets)
     if (pr.E == E && pr.nu == nu && pr.rho == rho) current = pr.name;
-  ImGui::SetNextItemWidth(220);
+  ImGui::SetNextItemWidth(ComboWidth({kPresets[0].name, kPresets[1].name, "custom"}));
   if (ImGui::BeginCombo("##material", current)) {
     for (const auto& pr : kPresets)
       if (ImGui::Selectable(pr.name, current == pr.name)) {
@@ -506,7 +507,7 @@ void StructureEditor::BlockEditor() {
                                       "a node picked on the preview"};
   const std::string sensor = Str(b, "sensor", "top_right");
   int si = sensor == "right_edge" ? 1 : sensor == "node" ? 2 : 0;
-  ImGui::SetNextItemWidth(260);
+  ImGui::SetNextItemWidth(ComboWidth(kSensorText, 3));
   if (ImGui::Combo("sensor", &si, kSensorText, 3)) {
     b["sensor"] = kSensors[si];
     if (si != 1) b.erase("sensor_height");

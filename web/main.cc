@@ -14,6 +14,9 @@
 
 #include "app.h"
 #include "gl_headers.h"
+#include "study_names.h"
+#include "ui_probes.h"
+#include "wheel_input.h"
 #include "core/json_reader.h"
 
 namespace {
@@ -39,11 +42,22 @@ void NoteInput() { g_last_input_ms = emscripten_get_now(); }
 void InstallInputWatch(GLFWwindow* w) {
   glfwSetMouseButtonCallback(w, [](GLFWwindow*, int, int, int) { NoteInput(); });
   glfwSetCursorPosCallback(w, [](GLFWwindow*, double, double) { NoteInput(); });
-  glfwSetScrollCallback(w, [](GLFWwindow*, double, double) { NoteInput(); });
   glfwSetKeyCallback(w, [](GLFWwindow*, int, int, int, int) { NoteInput(); });
   glfwSetCharCallback(w, [](GLFWwindow*, unsigned int) { NoteInput(); });
   glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { NoteInput(); });
   glfwSetWindowFocusCallback(w, [](GLFWwindow*, int) { NoteInput(); });
+}
+
+// The wheel, normalized once for plots and windows (ui/wheel_input.h): browser deltas in pixels,
+// lines or pages become notches with the native sign. GLFW's scroll callback is unset after
+// ImGui's backend installed it (main), so the raw deltas are not counted a second time.
+EM_BOOL OnWheel(int, const EmscriptenWheelEvent* e, void*) {
+  NoteInput();
+  const ew::ui::WheelNotches n = ew::ui::BrowserWheelToNotches(e->deltaX, e->deltaY, (int)e->deltaMode);
+  ImGuiIO& io = ImGui::GetIO();
+  io.MouseWheelH += n.x;
+  io.MouseWheel += n.y;
+  return EM_TRUE;  // the page itself does not scroll
 }
 
 bool ShouldDraw(bool changed) {
@@ -128,10 +142,17 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   ew::io::Json jobs = ew::io::Json::array();
   if (g_app)
     for (const auto& [name, progress, stage] : g_app->RunningJobs())
-      jobs.push_back({{"name", name}, {"progress", progress}, {"stage", stage}});
+      jobs.push_back({{"name", name}, {"label", ew::ui::StudyDisplayName(name)}, {"progress", progress}, {"stage", stage}});
   j["jobs"] = jobs;
   j["threads"] = emscripten_has_threading_support() ? 1 : 0;
   j["frames_drawn"] = g_frames_drawn;
+  j["plots"] = ew::ui::PlotProbes();
+  j["scroll"] = ew::ui::ScrollProbes();
+#ifdef NDEBUG
+  j["debug_build"] = false;
+#else
+  j["debug_build"] = true;
+#endif
   g_status = j.dump();
   return g_status.c_str();
 }
@@ -153,6 +174,8 @@ int main() {
   app.Setup();
   InstallInputWatch(g_window);
   ImGui_ImplGlfw_InitForOpenGL(g_window, true);
+  glfwSetScrollCallback(g_window, nullptr);  // the wheel comes through OnWheel instead
+  emscripten_set_wheel_callback("#canvas", nullptr, true, OnWheel);
   ImGui_ImplOpenGL3_Init("#version 300 es");
   EM_ASM({ if (Module.ewReady) Module.ewReady(); });
   emscripten_set_main_loop(Frame, 0, 1);

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "widget_sizes.h"
+
 namespace ew::ui {
 
 namespace {
@@ -15,7 +17,9 @@ bool ChannelCombo(const char* label, int* index, long count, const std::vector<s
   auto name = [&](int i) {
     return i < (long)names.size() ? names[i] : prefix + std::to_string(i + 1);
   };
-  ImGui::SetNextItemWidth(140);
+  std::vector<std::string> all;
+  for (int i = 0; i < count; ++i) all.push_back(name(i));
+  ImGui::SetNextItemWidth(ComboWidth(all));
   if (ImGui::BeginCombo(label, name(*index).c_str())) {
     for (int i = 0; i < count; ++i) {
       if (ImGui::Selectable(name(i).c_str(), i == *index)) {
@@ -43,8 +47,10 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
   }
   const auto& model = project->model;
   dirty_ |= ChannelCombo("input", &input_, model.inputs(), model.input_names, "u");
+  host.mark("Bode plot>input");
   ImGui::SameLine();
   dirty_ |= ChannelCombo("output", &output_, model.outputs(), model.output_names, "y");
+  host.mark("Bode plot>output");
   // A bode study with an "overlay" (several parameter values, thesis A figure 2-5) is drawn as
   // such while the checkbox is on; off, the view shows the model's single response.
   const StudySpec* overlay_study = nullptr;
@@ -64,6 +70,7 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
   if (large && !host.result(kJob) && !running) {
     ImGui::SameLine();
     if (ImGui::Button("Compute")) dirty_ = true, requested_ = true;
+    host.mark("Bode plot>Compute");
     if (!requested_) {
       ImGui::TextDisabled(
           "Large finite-element model: press Compute (the modal reduction takes a few seconds).");

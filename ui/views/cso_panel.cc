@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cso/cso_problem.h"
+#include "widget_sizes.h"
 
 namespace ew::ui {
 
@@ -106,12 +107,14 @@ void CsoPanel::Draw(const StudySpec& spec, const StudyResult* r, bool running, c
     ImGui::Checkbox("shape", &shape_);
     ImGui::SameLine();
     ImGui::Checkbox("frequency", &frequency_);
-    ImGui::SetNextItemWidth(160);
-    ImGui::Combo("method at each value", &method_, "nested\0integrated\0");
+    static const char* kMethods[] = {"nested", "integrated"};
+    ImGui::SetNextItemWidth(ComboWidth(kMethods, 2));
+    ImGui::Combo("method at each value", &method_, kMethods, 2);
     if (method_ == 0) {
       ImGui::SameLine();
-      ImGui::SetNextItemWidth(160);
-      ImGui::Combo("step reduction lambda", &lambda_, "0.5 (dichotomous)\0 0.618 (golden)\0");
+      static const char* kLambdas[] = {"0.5 (dichotomous)", "0.618 (golden)"};
+      ImGui::SetNextItemWidth(ComboWidth(kLambdas, 2));
+      ImGui::Combo("step reduction lambda", &lambda_, kLambdas, 2);
     }
     ImGui::SetNextItemWidth(160);
     ImGui::InputInt("random starts", &starts_);

@@ -1,0 +1,27 @@
+#include "widget_sizes.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace ew::ui {
+
+namespace {
+float FrameAround(float text_width) {
+  return text_width + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetFrameHeight();
+}
+}  // namespace
+
+float ComboWidth(const std::vector<std::string>& items) {
+  float w = 0;
+  for (const auto& s : items) w = std::max(w, ImGui::CalcTextSize(s.c_str()).x);
+  return FrameAround(w);
+}
+
+float ComboWidth(const char* const* items, int count) {
+  float w = 0;
+  for (int i = 0; i < count; ++i) w = std::max(w, ImGui::CalcTextSize(items[i]).x);
+  return FrameAround(w);
+}
+
+}  // namespace ew::ui
