@@ -152,7 +152,8 @@ Image DriveWorkbench(const std::string& project_file, int width, int height, con
   app.Setup();
   ctx.InitBackend();
   OpenWithWindows(app, project_file, windows);
-  return ctx.Run([&] { app.Frame(); }, frames, {}, [&](int f) { input(f, app, ImGui::GetIO()); });
+  return ctx.Run([&] { app.Frame(); }, frames, [&] { app.AfterRender(width, height); },
+                 [&](int f) { input(f, app, ImGui::GetIO()); });
 }
 
 void WritePng(const Image& image, const std::string& file) {

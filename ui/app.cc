@@ -34,6 +34,7 @@ void App::Setup() {
   style.FrameRounding = 2.0f;
   style.WindowBorderSize = 1.0f;
   BuildFonts();
+  ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;  // Tab between fields, Esc
   Log(LogLevel::kInfo, std::string("eigenwork ") + Version() + " ready");
 }
 
@@ -109,6 +110,7 @@ bool App::OpenProjectText(const std::string& text, const std::string& name, cons
     selected_study_ = project_->studies.empty() ? "" : project_->studies.front().name;
     bode_.Reset();
     Log(LogLevel::kInfo, "opened " + name + " (" + project_->name + ")");
+    ProjectOpened();
     ProjectChanged();
     return true;
   } catch (const std::exception& e) {
@@ -132,7 +134,9 @@ bool App::OpenProjectFile(const std::string& path) {
 std::string App::ApplyProjectText(const std::string& text) {
   try {
     io::Project p = ew::ParseProject(text, project_name_);
+    const std::string before = ProjectText();
     project_ = std::move(p);
+    RecordEdit(before);
     editor_text_ = io::SerializeProject(*project_);
     editor_error_.clear();
     results_.clear();
@@ -159,7 +163,9 @@ std::string App::ApplyStudySettings(const std::string& name, const io::Json& set
   if (!found) return "no study named \"" + name + "\"";
   try {
     io::Project p = ew::ParseProject(doc.dump(), project_name_);
+    const std::string before = ProjectText();
     project_ = std::move(p);
+    RecordEdit(before);
     editor_text_ = io::SerializeProject(*project_);
     editor_error_.clear();
     results_.erase(name);
@@ -205,7 +211,10 @@ std::string App::ProjectText() const { return project_ ? io::SerializeProject(*p
 
 void App::ProjectChanged() {
   mode_shapes_.Reset();
-  if (project_ && !fixed_layout_) platform::Autosave(io::SerializeProject(*project_));
+  if (!project_ || fixed_layout_) return;
+  const std::string text = io::SerializeProject(*project_);
+  platform::Autosave(project_name_, text);
+  NoteRecent(text);
 }
 
 const StudyResult* App::RunStudyNow(const std::string& name) {
@@ -313,9 +322,15 @@ void App::PollJobs() {
 void App::SaveProject(bool save_as) {
   if (!project_) return;
   std::string text = io::SerializeProject(*project_);
+  if (platform::IsBrowser() && save_as) {  // asks for the download's name (ui/app_habits.cc)
+    save_as_popup_ = true;
+    save_as_name_ = project_name_.empty() ? project_->name + ".json" : project_name_;
+    return;
+  }
   if (platform::IsBrowser()) {
     std::string name = project_name_.empty() ? "project.json" : project_name_;
     platform::SaveBytes(name, "application/json", text);
+    history_.MarkSaved();
     Log(LogLevel::kInfo, "downloaded " + name);
     return;
   }
@@ -326,6 +341,7 @@ void App::SaveProject(bool save_as) {
   }
   try {
     io::WriteFileAtomic(project_path_, text);
+    history_.MarkSaved();
     Log(LogLevel::kInfo, "saved " + project_path_);
   } catch (const std::exception& e) {
     Log(LogLevel::kError, e.what());
@@ -345,6 +361,7 @@ void App::ExportFigure(const std::string& study, const std::string& figure, ImVe
 }
 
 void App::AfterRender(int fb_w, int fb_h) {
+  RunFigureExport();
   if (!capture_) return;
   if (capture_->frames_to_wait > 0) { --capture_->frames_to_wait; return; }
   CaptureRequest req = *capture_;
@@ -371,6 +388,7 @@ void App::Frame() {
   plot::NewFrame();
   automation_.clear();  // only what this frame draws is clickable for the browser tests
   PollJobs();
+  HandleShortcuts();
   MenuBar();
   // Layout below the menu bar. WorkPos only accounts for the menu bar from the next frame on,
   // so the offset is taken from the menu bar height directly.
@@ -421,6 +439,7 @@ void App::Frame() {
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
   FileDialog();
+  HabitsFrame();
 }
 
 void App::Mark(const std::string& name) { automation_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
@@ -437,6 +456,7 @@ auto App::WindowsOf(Self& app) {
   for (auto& slot : app.views_)
     if (slot.view->panel_title()) w.emplace_back(slot.view->panel_title(), &slot.open);
   w.emplace_back("About eigenwork", &app.show_about_);
+  w.emplace_back("Help", &app.show_help_);
   return w;
 }
 
@@ -474,26 +494,29 @@ void App::MenuBar() {
     if (menu("Open example", "File>Open example")) {
       for (const auto& f : ExampleFiles()) {
         std::string n = fs::path(f).filename().string();
-        if (ImGui::MenuItem(n.c_str())) OpenProjectFile(f);
+        if (ImGui::MenuItem(n.c_str())) RequestOpenFile(f);
         Mark("File>Open example>" + n);
       }
       ImGui::EndMenu();
     }
-    if (ImGui::MenuItem(platform::IsBrowser() ? "Open (upload)..." : "Open...")) {
+    RecentMenu();
+    if (ImGui::MenuItem(platform::IsBrowser() ? "Open (upload)..." : "Open...", "Ctrl+O")) {
       if (platform::IsBrowser()) platform::RequestUpload();
       else dialog_ = DialogMode::kOpen;
     }
-    if (ImGui::MenuItem(platform::IsBrowser() ? "Save (download)" : "Save", nullptr, false, HasProject()))
+    if (ImGui::MenuItem(platform::IsBrowser() ? "Save (download)" : "Save", "Ctrl+S", false, HasProject()))
       SaveProject(false);
     Mark("File>Save");
-    if (ImGui::MenuItem("Save as...", nullptr, false, HasProject())) SaveProject(true);
-    if (ImGui::MenuItem("Export figure", nullptr, false, !results_.empty()))
-      show_results_ = true, Log(LogLevel::kInfo, "use the Export PNG button above a figure in the Bode or Results view");
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, HasProject())) SaveProject(true);
+    Mark("File>Save as");
+    if (ImGui::MenuItem("Export figure...", nullptr, false, !results_.empty())) export_dialog_ = true;
+    Mark("File>Export figure");
     ImGui::EndMenu();
   }
+  EditMenu();
   if (menu("View", "View")) {
     for (auto& [title, shown] : Windows()) {
-      if (shown == &show_about_) continue;  // in the Help menu
+      if (shown == &show_about_ || shown == &show_help_) continue;  // in the Help menu
       ImGui::MenuItem(title.c_str(), nullptr, shown);
       Mark("View>" + title);
     }
@@ -502,12 +525,14 @@ void App::MenuBar() {
     ImGui::EndMenu();
   }
   if (menu("Help", "Help")) {
+    if (ImGui::MenuItem("Help", "F1")) show_help_ = true;
+    Mark("Help>Help");
     if (ImGui::MenuItem("About eigenwork")) show_about_ = true;
     Mark("Help>About eigenwork");
     ImGui::EndMenu();
   }
   if (project_) {
-    std::string t = project_->name + "  [" + project_name_ + "]";
+    std::string t = project_->name + "  [" + project_name_ + (Dirty() ? " *" : "") + "]";
     ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(t.c_str()).x - 20);
     ImGui::TextDisabled("%s", t.c_str());
   }
@@ -804,13 +829,14 @@ void App::FileDialog() {
   if (ok && !dialog_file_.empty()) {
     std::string path = (dir / dialog_file_).string();
     if (dialog_ == DialogMode::kOpen) {
-      OpenProjectFile(path);
+      RequestOpenFile(path);
     } else if (dialog_ == DialogMode::kSaveAs) {
       try {
         io::WriteFileAtomic(path, io::SerializeProject(*project_));
         project_path_ = path;
         project_name_ = dialog_file_;
         project_is_example_ = false;
+        history_.MarkSaved();
         Log(LogLevel::kInfo, "saved " + path);
       } catch (const std::exception& e) {
         Log(LogLevel::kError, e.what());

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,9 +14,11 @@
 #include <tuple>
 #include <vector>
 
+#include "edit_history.h"
 #include "figure_view.h"
 #include "job.h"
 #include "mode_shape_view.h"
+#include "recent_projects.h"
 #include "structure_editor.h"
 #include "io/project.h"
 #include "study/study.h"
@@ -44,6 +47,7 @@ class App {
     std::string assets_dir = "assets";  // holds fonts/ and examples/
     float ui_scale = 1.0f;              // HiDPI factor: fonts and sizes are scaled by it
     std::vector<std::pair<std::string, std::string>> runner_versions;  // e.g. GLFW, for About
+    std::string recent_file;  // native File > Recent storage; "" keeps none (browser: IndexedDB)
   };
 
   explicit App(Options options);
@@ -73,6 +77,9 @@ class App {
   /// is a valid project and was applied (results are dropped), else the reason, and the open
   /// project is kept.
   std::string ApplyProjectText(const std::string& text);
+  /// Replaces the settings of study `name` (validated with the whole project); drops that study's
+  /// result only. "" when applied, else the reason (the open project is kept).
+  std::string ApplyStudySettings(const std::string& name, const io::Json& settings);
   bool HasProject() const { return project_.has_value(); }
   const io::Project* project() const { return project_ ? &*project_ : nullptr; }
   std::string ProjectText() const;
@@ -106,6 +113,27 @@ class App {
   const StructureEditor& structure_editor() const { return structure_editor_; }
   const ModeShapeView& mode_shape_view() const { return mode_shapes_; }
 
+  // Habits of desktop programs (ui/app_habits.cc): no lost work, undo, shortcuts, recent, help.
+  /// Opens a project as the user does (menus, upload, File > Recent): over unsaved edits it asks
+  /// first (save, discard, cancel). True when it was opened now.
+  bool RequestOpenText(const std::string& text, const std::string& name, const std::string& path = "");
+  bool RequestOpenFile(const std::string& path);
+  enum class UnsavedChoice { kSave, kDiscard, kCancel };
+  /// Whether the unsaved-edits question waits for an answer, and the answer (tests; the modal).
+  bool UnsavedPromptOpen() const { return static_cast<bool>(pending_open_); }
+  void ResolveUnsaved(UnsavedChoice choice);
+  /// Project edits since the last open or save; Undo/Redo restore them (false: nothing to do).
+  bool Dirty() const { return project_ && history_.Dirty(); }
+  const EditHistory& history() const { return history_; }
+  bool Undo();
+  bool Redo();
+  const RecentProjects& recent() const { return recent_; }
+  void LoadRecent(const std::string& json) { recent_.FromJson(json); }
+  /// Renders figure `figure` of study `study`'s result offscreen at width x height pixels with
+  /// text and lines scaled by `scale`, after the next rendered frame, as PNG `file`.
+  void RequestFigureExport(const std::string& study, const std::string& figure, int width, int height,
+                           float scale, const std::string& file);
+
  private:
   void MenuBar();
   void ProjectPanel();
@@ -118,9 +146,6 @@ class App {
   void StudyPanelWindow(ViewSlot& slot);
   template <class Self>
   static auto WindowsOf(Self& app);
-  /// Replaces the settings of study `name` (validated with the whole project); drops that study's
-  /// result only. "" when applied, else the reason (the open project is kept).
-  std::string ApplyStudySettings(const std::string& name, const io::Json& settings);
   void FileDialog();
   void StartStudy(const std::string& name);
   void StartSpec(const StudySpec& spec);
@@ -132,6 +157,19 @@ class App {
   void ExportFigure(const std::string& study, const std::string& figure, ImVec2 min, ImVec2 max);
   void ProjectChanged();
   void Mark(const std::string& name);
+  // ui/app_habits.cc
+  void HabitsFrame();  // shortcuts and the habits' popups and windows, once per frame
+  void HandleShortcuts();
+  void EditMenu();
+  void RecentMenu();
+  void UnsavedPrompt();
+  void SaveAsPopup();
+  void ExportDialog();
+  void RecordEdit(const std::string& before);  // before an edit replaces the project
+  void ProjectOpened();                       // a new project replaced the open one
+  void RestoreText(const std::string& text, const char* what);  // undo/redo: replace, not recorded
+  void NoteRecent(const std::string& text);   // the open project's File > Recent entry
+  void RunFigureExport();                     // in AfterRender (GL context current)
   std::map<std::string, std::pair<ImVec2, ImVec2>> automation_;
 
   Options options_;
@@ -181,6 +219,25 @@ class App {
   std::string dialog_dir_, dialog_file_;
   std::string export_study_, export_figure_;
   ImVec2 export_min_, export_max_;
+  // habits (ui/app_habits.cc)
+  EditHistory history_{100};
+  bool restoring_ = false;                 // an undo/redo applies: not an edit to record
+  RecentProjects recent_;
+  std::string recent_id_;                  // the open project's File > Recent entry
+  std::function<void()> pending_open_;     // waits for the unsaved-edits answer
+  bool open_after_save_ = false;           // the answer was Save and a Save-as dialog is open
+  bool show_help_ = false;
+  bool save_as_popup_ = false;             // browser: Save as asks for the file name
+  std::string save_as_name_;
+  bool export_dialog_ = false;             // File > Export figure
+  int export_pick_ = 0, export_w_ = 1200, export_h_ = 800;
+  float export_scale_ = 1.0f;
+  struct FigureExport {
+    std::string study, figure, file;
+    int width, height;
+    float scale;
+  };
+  std::optional<FigureExport> figure_export_;
 };
 
 }  // namespace ew::ui

@@ -5,12 +5,26 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
 #include "app.h"
 #include "gl_headers.h"
+
+namespace {
+
+// File > Recent lives in $XDG_CONFIG_HOME/eigenwork (else ~/.config/eigenwork); none without a home.
+std::string RecentFile() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg) return std::string(xdg) + "/eigenwork/recent.json";
+  if (home && *home) return std::string(home) + "/.config/eigenwork/recent.json";
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string assets = EW_ASSETS_DIR;
@@ -44,7 +58,14 @@ int main(int argc, char** argv) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
-  ew::ui::App app({assets, sx, {{"GLFW", glfwGetVersionString()}}});
+  ew::ui::App app({assets, sx, {{"GLFW", glfwGetVersionString()}}, RecentFile()});
+  if (std::FILE* f = std::fopen(RecentFile().c_str(), "rb")) {
+    std::string json;
+    char buf[65536];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) json.append(buf, n);
+    std::fclose(f);
+    app.LoadRecent(json);
+  }
   app.Setup();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");

@@ -17,8 +17,12 @@ void RequestUpload();
 /// Browser: offers `bytes` as a download named `name`. Native: writes the file atomically.
 /// Throws ew::InputError if a native file cannot be written.
 void SaveBytes(const std::string& name, const std::string& mime, const std::string& bytes);
-/// Browser: stores the open project in IndexedDB so it survives a reload. Native: no-op.
-void Autosave(const std::string& project_text);
+/// Browser: stores the open project (and its file name) in IndexedDB so it survives a reload.
+/// Native: no-op.
+void Autosave(const std::string& file_name, const std::string& project_text);
+/// Keeps File > Recent (RecentProjects::ToJson). Browser: IndexedDB (`file` unused). Native:
+/// writes `file` (its folder is created); "" keeps nothing. Throws ew::InputError natively.
+void StoreRecent(const std::string& file, const std::string& json);
 
 /// Reads an RGBA8 rectangle of the current framebuffer, rows top to bottom. (x, y) is the top-left
 /// corner in framebuffer pixels measured from the top.

@@ -1,3 +1,5 @@
+#include <filesystem>
+
 #include "io/project.h"
 #include "platform.h"
 
@@ -8,6 +10,12 @@ void RequestUpload() {}
 void SaveBytes(const std::string& name, const std::string&, const std::string& bytes) {
   io::WriteFileAtomic(name, bytes);
 }
-void Autosave(const std::string&) {}
+void Autosave(const std::string&, const std::string&) {}
+void StoreRecent(const std::string& file, const std::string& json) {
+  if (file.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(file).parent_path(), ec);
+  io::WriteFileAtomic(file, json);
+}
 
 }  // namespace ew::ui::platform

@@ -93,14 +93,19 @@ void Frame() {
 }  // namespace
 
 extern "C" {
-// Called from web/shell.html: an uploaded file or the autosaved project.
+// Called from web/shell.html: an uploaded file or the autosaved project (over unsaved edits the
+// workbench asks first: 0 then, and the answer opens it later).
 EMSCRIPTEN_KEEPALIVE int ew_open_text(const char* name, const char* text) {
   g_wake = true;
-  return g_app && g_app->OpenProjectText(text, name) ? 1 : 0;
+  return g_app && g_app->RequestOpenText(text, name) ? 1 : 0;
 }
 EMSCRIPTEN_KEEPALIVE int ew_open_example(const char* file) {
   g_wake = true;
-  return g_app && g_app->OpenProjectFile(std::string("/assets/examples/") + file) ? 1 : 0;
+  return g_app && g_app->RequestOpenFile(std::string("/assets/examples/") + file) ? 1 : 0;
+}
+// File > Recent as IndexedDB kept it (web/shell.html, before the autosave is restored).
+EMSCRIPTEN_KEEPALIVE void ew_load_recent(const char* json) {
+  if (g_app) g_app->LoadRecent(json);
 }
 // A JSON summary for tests and the page: open project, log counts and the last log lines.
 EMSCRIPTEN_KEEPALIVE const char* ew_status() {
@@ -132,6 +137,16 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   j["jobs"] = jobs;
   j["threads"] = emscripten_has_threading_support() ? 1 : 0;
   j["frames_drawn"] = g_frames_drawn;
+  if (g_app) {
+    j["dirty"] = g_app->Dirty();
+    j["undo"] = g_app->history().undo_steps();
+    j["redo"] = g_app->history().redo_steps();
+    j["unsaved_prompt"] = g_app->UnsavedPromptOpen();
+    ew::io::Json recent = ew::io::Json::array();
+    for (const auto& r : g_app->recent().items())
+      recent.push_back({{"name", r.name}, {"file", r.file}, {"time", r.time_ms}});
+    j["recent"] = recent;
+  }
   g_status = j.dump();
   return g_status.c_str();
 }
