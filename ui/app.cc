@@ -602,11 +602,13 @@ void App::ProjectPanel() {
     ImGui::TextDisabled("Edit and press Apply; invalid input is reported and the project is kept.");
     float h = std::max(120.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 2.5f);
     ImGui::InputTextMultiline("##editor", &editor_text_, ImVec2(-1, h), ImGuiInputTextFlags_AllowTabInput);
+    Mark("Project>JSON editor");
     if (ImGui::Button("Apply")) {
       const std::string text = editor_text_;  // kept as typed
       editor_error_ = ApplyProjectText(text);
       editor_text_ = text;
     }
+    Mark("Project>Apply");
     ImGui::SameLine();
     if (ImGui::Button("Revert")) { editor_text_ = io::SerializeProject(*project_); editor_error_.clear(); }
     if (!editor_error_.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", editor_error_.c_str());

@@ -83,6 +83,7 @@ FigureImage RenderFigureOffscreen(const Figure& figure, int width, int height, f
   io.BackendFlags |= renderer_flags;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui::GetStyle().WindowBorderSize = 0.0f;  // the image is the figure, not a window
   FigureViewState state;
   // A few frames: the layout (axis label widths, legend) settles after the first.
   for (int frame = 0; frame < 3; ++frame) {
