@@ -165,6 +165,7 @@ class App {
   void UnsavedPrompt();
   void SaveAsPopup();
   void ExportDialog();
+  void MarkTextBox(const std::string& name);
   void RecordEdit(const std::string& before);  // before an edit replaces the project
   void ProjectOpened();                       // a new project replaced the open one
   void RestoreText(const std::string& text, const char* what);  // undo/redo: replace, not recorded

@@ -299,6 +299,12 @@ void App::RunFigureExport() {
   }
 }
 
+// The text box of the last number field (its left part, not its -/+ buttons), for browser tests.
+void App::MarkTextBox(const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  automation_[name] = {a, ImVec2(a.x + 40 * options_.ui_scale, b.y)};
+}
+
 void App::ExportDialog() {
   if (!export_dialog_) return;
   const char* title = "Export figure";
@@ -332,13 +338,13 @@ void App::ExportDialog() {
     Mark("Export figure>figure");
     ImGui::SetNextItemWidth(140 * options_.ui_scale);
     ImGui::InputInt("width (px)", &export_w_, 100);
-    Mark("Export figure>width");
+    MarkTextBox("Export figure>width");
     ImGui::SetNextItemWidth(140 * options_.ui_scale);
     ImGui::InputInt("height (px)", &export_h_, 100);
-    Mark("Export figure>height");
+    MarkTextBox("Export figure>height");
     ImGui::SetNextItemWidth(140 * options_.ui_scale);
     ImGui::InputFloat("scale", &export_scale_, 0.5f, 1.0f, "%.2f");
-    Mark("Export figure>scale");
+    MarkTextBox("Export figure>scale");
     export_w_ = std::clamp(export_w_, 16, kMaxExportEdge);
     export_h_ = std::clamp(export_h_, 16, kMaxExportEdge);
     export_scale_ = std::clamp(export_scale_, 0.25f, 8.0f);
