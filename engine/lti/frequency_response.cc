@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "lti/interconnect.h"
+
 namespace ew::lti {
 
 FrequencyResponseEvaluator::FrequencyResponseEvaluator(const StateSpace& sys) : D_(sys.D) {
@@ -220,8 +222,27 @@ std::vector<double> AdaptiveFrequencyGrid(const StateSpace& sys, double w_min, d
   return w;
 }
 
+int OriginPoleExcess(const StateSpace& sys, long out, long in, double w0) {
+  const double tol = 1e-3 * w0;
+  int n = 0;
+  const Eigen::VectorXcd p = Poles(sys);
+  for (long i = 0; i < p.size(); ++i) n += std::abs(p[i]) < tol;
+  const Eigen::VectorXcd z = TransmissionZeros(sys.Channel(out, in));
+  for (long i = 0; i < z.size(); ++i) n -= std::isfinite(std::abs(z[i])) && std::abs(z[i]) < tol;
+  return n;
+}
+
+double LowFrequencyPhaseBranch(double principal_deg, int n, std::complex<double> g0, double w0) {
+  if (!std::isfinite(std::abs(g0))) return principal_deg;
+  // k ≈ G(jω0)·(jω0)ⁿ: real at frequencies far below the other poles and zeros.
+  const std::complex<double> k = g0 * std::pow(std::complex<double>(0.0, w0), n);
+  const double target = -90.0 * n + (k.real() < 0 ? 180.0 : 0.0);
+  return principal_deg + 360.0 * std::round((target - principal_deg) / 360.0);
+}
+
 BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double>& omega) {
   FrequencyResponseEvaluator eval(sys);
+  const int n_origin = omega.empty() ? 0 : OriginPoleExcess(sys, out, in, omega.front());
   BodeData d;
   d.omega = omega;
   d.magnitude_db.reserve(omega.size());
@@ -234,6 +255,7 @@ BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double
                                                 : std::numeric_limits<double>::infinity());
     double ph = std::isfinite(mag) ? std::arg(g) * 180.0 / M_PI : prev;
     if (i > 0) ph -= 360.0 * std::round((ph - prev) / 360.0);
+    else ph = LowFrequencyPhaseBranch(ph, n_origin, g, omega[0]);
     d.phase_deg.push_back(ph);
     prev = ph;
   }

@@ -52,8 +52,20 @@ std::vector<double> AdaptiveFrequencyGrid(const StateSpace& sys, double w_min, d
 /// the smallest nonzero pole magnitude to two above the largest (1e-2..1e2 for a static gain).
 std::pair<double, double> DefaultFrequencyRange(const StateSpace& sys);
 
-/// Bode data of channel (out, in) on the given grid. Phase unwrapping assumes the grid resolves
-/// the phase (AdaptiveFrequencyGrid does for lightly damped poles).
+/// Poles minus zeros of channel (out, in) at the origin: those of magnitude below 1e-3·w0 (at
+/// the lowest plotted frequency w0 they act as integrators or differentiators; the rigid-body
+/// mode of a structure counts 2). Zeros of a non-minimal channel cancel its decoupled poles.
+int OriginPoleExcess(const StateSpace& sys, long out, long in, double w0);
+
+/// The 360° branch of the phase at the lowest frequency w0 as MATLAB draws it: G ≈ k/sⁿ there
+/// starts at −90n° (k > 0) or −90n° + 180° (k < 0, k ≈ G(jw0)·(jw0)ⁿ), so the principal
+/// `principal_deg` of G(jw0) = `g0` is moved by the multiple of 360° that brings it nearest to
+/// that value: a double integrator starts at −180°, not +180°; a triple one at −270°.
+double LowFrequencyPhaseBranch(double principal_deg, int n, std::complex<double> g0, double w0);
+
+/// Bode data of channel (out, in) on the given grid: the phase starts on the branch of
+/// LowFrequencyPhaseBranch and is unwrapped continuously from there; unwrapping assumes the grid
+/// resolves the phase (AdaptiveFrequencyGrid does for lightly damped poles).
 BodeData Bode(const StateSpace& sys, long out, long in, const std::vector<double>& omega);
 
 /// Largest gain |G_out,in(jω)| on the grid, refined by golden-section search between the grid

@@ -84,8 +84,9 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
   MarginsResult r;
   auto add_gain_crossover = [&](double wc) {
     const double arg_deg = std::arg(L(wc)) * 180.0 / M_PI;  // (−180°, 180°]
-    const double pm = 180.0 + arg_deg;
-    r.gain_crossovers.push_back({wc, pm, pm * M_PI / 180.0 / wc});
+    const double pm360 = 180.0 + arg_deg;                    // (0°, 360°]
+    const double pm = pm360 > 180.0 ? pm360 - 360.0 : pm360;  // (−180°, 180°]
+    r.gain_crossovers.push_back({wc, pm, pm360, pm360 * M_PI / 180.0 / wc});
   };
   for (size_t i = 0; i + 1 < w.size(); ++i) {
     const double m0 = std::abs(g[i]), m1 = std::abs(g[i + 1]);
@@ -145,7 +146,7 @@ MarginsResult AllMargins(const StateSpace& loop, const MarginsOptions& opt) {
   r.wc_phase = kInf;
   r.delay_margin = kInf;
   if (!r.gain_crossovers.empty()) {
-    r.pm_deg = r.gain_crossovers.front().phase_margin_deg;
+    r.pm_deg = r.gain_crossovers.front().phase_margin_360_deg;
     r.wc_gain = r.gain_crossovers.front().omega;
     for (const auto& c : r.gain_crossovers) r.delay_margin = std::min(r.delay_margin, c.delay_margin);
   }

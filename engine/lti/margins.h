@@ -10,9 +10,16 @@
 namespace ew::lti {
 
 struct GainCrossover {
-  double omega;             // rad/s, |L(jω)| = 1
-  double phase_margin_deg;  // 180° + arg L(jω), arg in (−180°, 180°]: a value in (0°, 360°]
-  double delay_margin;      // s: phase margin [rad] / ω (the delay that destabilizes here)
+  double omega;  // rad/s, |L(jω)| = 1
+  /// 180° + arg L(jω) wrapped to (−180°, 180°], as MATLAB's allmargin reports PhaseMargin: a
+  /// crossover where L lags by 221° reads −41°, not 319°.
+  double phase_margin_deg;
+  /// The same margin in (0°, 360°]: 180° + arg L with arg in (−180°, 180°], the convention of
+  /// Octave's margin and of the thesis's headline PM (see MarginsResult::pm_deg).
+  double phase_margin_360_deg;
+  /// s: the smallest positive delay that destabilizes here, phase_margin_360_deg [rad] / ω (as
+  /// allmargin's DelayMargin: a delay only adds lag, so a negative PM needs PM + 360°).
+  double delay_margin;
 };
 
 struct PhaseCrossover {
@@ -25,7 +32,9 @@ struct MarginsResult {
   std::vector<GainCrossover> gain_crossovers;    // increasing frequency
   std::vector<PhaseCrossover> phase_crossovers;  // increasing frequency
   /// Headline values as the thesis tables report them: PM at the first (lowest-frequency) gain
-  /// crossover, GM at the first phase crossover. +inf when there is no such crossover.
+  /// crossover in (0°, 360°] (phase_margin_360_deg; for thesis A Table 5-1 it equals Octave
+  /// margin's minimum over the crossovers, shared/FINDINGS.md), GM at the first phase crossover.
+  /// +inf when there is no such crossover. Every crossover's allmargin value is in the lists.
   double pm_deg = 0.0;
   double wc_gain = 0.0;   // rad/s, frequency of the headline PM
   double gm_db = 0.0;

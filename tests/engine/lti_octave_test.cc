@@ -72,7 +72,7 @@ struct OctaveStyleMargins {
 OctaveStyleMargins ToOctaveConvention(const MarginsResult& m) {
   OctaveStyleMargins o;
   for (const auto& c : m.gain_crossovers)
-    if (std::isnan(o.w_pm) || c.phase_margin_deg < o.pm) o.pm = c.phase_margin_deg, o.w_pm = c.omega;
+    if (std::isnan(o.w_pm) || c.phase_margin_360_deg < o.pm) o.pm = c.phase_margin_360_deg, o.w_pm = c.omega;
   bool inside = false;
   for (const auto& c : m.phase_crossovers) inside = inside || c.gain_margin >= 1.0;
   for (const auto& c : m.phase_crossovers) {
