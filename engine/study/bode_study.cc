@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -170,19 +171,33 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   lti::BodeData d = lti::Bode(sys, b.output, b.input, w);
   control.Report(0.7, "peak gain");
   auto [peak, w_peak] = lti::PeakGain(sys, b.output, b.input, w);
+  // Poles at the origin (rigid-body modes, integrators): |G| grows without bound towards 0 rad/s
+  // and the largest gain on the grid is just its value at the band edge w_min. The peak a reader
+  // wants is then the resonance (the highest interior local maximum).
+  const int origin = lti::OriginPoleExcess(sys, b.output, b.input, w.front());
+  if (origin > 0) std::tie(peak, w_peak) = ResonancePeak(sys, b.output, b.input, w);
 
   StudyResult r;
-  if (!std::isfinite(peak)) {
+  if (origin > 0) {
+    r.log.push_back("gain unbounded towards 0 rad/s (" + std::to_string(origin) +
+                    " pole(s) at the origin): peak_gain_db is the resonance peak");
+  }
+  if (origin > 0 && std::isnan(peak)) {
+    r.log.push_back("peak_gain_db not reported: no resonance peak on the grid");
+  } else if (!std::isfinite(peak)) {
     r.status = StudyStatus::kError;
     r.message = "the model has a pole on the imaginary axis inside the frequency range; the "
                 "peak gain is infinite";
   }
-  r.Set("peak_gain_db", 20.0 * std::log10(peak));
-  r.Set("peak_frequency_rad_s", w_peak);
+  if (!std::isnan(peak)) {
+    r.Set("peak_gain_db", 20.0 * std::log10(peak));
+    r.Set("peak_frequency_rad_s", w_peak);
+  }
   r.Set("states", (double)sys.states());
   r.Set("w_min_rad_s", b.w_min);
   r.Set("w_max_rad_s", b.w_max);
   r.Set("grid_points", (double)w.size());
+  if (origin > 0) r.Set("poles_at_origin", (double)origin);
 
   Table poles;
   poles.columns = {"real", "imag", "natural_frequency_rad_s", "damping"};
@@ -201,7 +216,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   BodePanels bode = MakeBodePanels();
   if (!b.overlay) {
     bode.Add(channel, channel, d.omega, d.magnitude_db, d.phase_deg);
-    bode.Mark({w_peak, "peak", 3});
+    if (!std::isnan(peak)) bode.Mark({w_peak, origin > 0 ? "resonance peak" : "peak", 3});
   } else {
     // One response per parameter value, each on its own adaptive grid (every value moves the
     // resonances), over the nominal model's frequency range.
