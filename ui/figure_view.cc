@@ -11,6 +11,7 @@ plot::Unit ToUnit(AxisUnit u) {
   switch (u) {
     case AxisUnit::kDecibel: return plot::Unit::kDecibel;
     case AxisUnit::kDegree: return plot::Unit::kDegree;
+    case AxisUnit::kInteger: return plot::Unit::kInteger;
     default: return plot::Unit::kPlain;
   }
 }

@@ -9,9 +9,10 @@
 namespace ew {
 
 enum class AxisScale { kLinear, kLog10 };
-/// How tick labels are written: plain numbers, decibels or degrees (degree axes tick at
-/// multiples of 15/30/45/90/180 where that fits).
-enum class AxisUnit { kPlain, kDecibel, kDegree };
+/// How tick labels are written: plain numbers, decibels, degrees (degree axes tick at
+/// multiples of 15/30/45/90/180 where that fits) or integers (mode numbers, iterations: ticks at
+/// whole numbers only).
+enum class AxisUnit { kPlain, kDecibel, kDegree, kInteger };
 /// kBars: one bar per point from 0 (the axis bottom on a log axis) to y, 0.8 x-units wide.
 enum class SeriesKind { kLine, kMarkers, kLineMarkers, kBars };
 enum class LineStyle { kSolid, kDashed, kDotted };

@@ -40,6 +40,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   fig.title = "Eigenfrequencies: " + p.name;
   Panel panel;
   panel.x_label = "Mode";
+  panel.x_unit = AxisUnit::kInteger;
   panel.y_label = "Frequency [Hz]";
   panel.legend = false;
   Series s;

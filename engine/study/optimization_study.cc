@@ -124,6 +124,7 @@ StudyResult Run(const io::Project&, const StudySpec& spec, const RunControl& con
   fig.title = ref.name + " with " + solver->name() + ": " + optim::ToString(res.status);
   Panel cost;
   cost.y_label = "cost";
+  cost.x_unit = AxisUnit::kInteger;
   cost.legend = false;
   cost.series.push_back({"cost", its, costs, SeriesKind::kLineMarkers});
   Panel inf = cost;

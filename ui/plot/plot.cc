@@ -1,4 +1,5 @@
 #include "plot/plot.h"
+#include "plot/plot_readout.h"
 
 #include <imgui_internal.h>
 
@@ -79,6 +80,8 @@ struct Current {
 Current g;
 std::unordered_map<ImGuiID, PlotState> g_states;
 std::vector<PlotInfo> g_frame_plots;
+std::string g_hover_text;
+
 
 double Fwd(double v, Scale s) { return s == Scale::kLog10 ? std::log10(v) : v; }
 double Inv(double t, Scale s) { return s == Scale::kLog10 ? std::pow(10.0, t) : t; }
@@ -119,6 +122,7 @@ void LinearTicks(double min, double max, Unit unit, float pixels, std::vector<Ti
   if (!(range > 0)) return;
   const double target = std::max(2.0, std::floor(pixels / 55.0));
   double step = NiceStep(range / target);
+  if (unit == Unit::kInteger) step = std::max(1.0, std::floor(step));  // 0.5, 2.5 -> 1, 2
   if (unit == Unit::kDegree && range >= 20) {
     static const double kDeg[] = {15, 30, 45, 90, 180, 360, 720, 1440};
     step = kDeg[7];
@@ -139,7 +143,8 @@ void LinearTicks(double min, double max, Unit unit, float pixels, std::vector<Ti
   }
   // Minor ticks halfway (or at fifths for decimal steps) between majors.
   double minor = unit == Unit::kDegree ? step / 3.0 : step / 5.0;
-  if (pixels / (range / minor) > 6.0) {
+  if (unit == Unit::kInteger) minor = step > 1.0 && step <= 10.0 ? 1.0 : step;  // whole numbers only
+  if (minor < step && pixels / (range / minor) > 6.0) {
     double m0 = std::ceil(min / minor - 1e-9) * minor;
     for (int i = 0; i < 1000; ++i) {
       double v = m0 + i * minor;
@@ -285,7 +290,14 @@ std::vector<Tick> ComputeTicks(double min, double max, Scale scale, Unit unit, f
   return out;
 }
 
-void NewFrame() { g_frame_plots.clear(); }
+void NewFrame() {
+  g_frame_plots.clear();
+  g_hover_text.clear();
+}
+
+const std::string& HoverText() { return g_hover_text; }
+
+
 
 const std::vector<PlotInfo>& FramePlots() { return g_frame_plots; }
 
@@ -630,7 +642,7 @@ void EndPlot() {
             while (row < row_end.size() && px < row_end[row] + 4.0f) ++row;
             if (row == row_end.size()) row_end.push_back(0.0f);
             row_end[row] = px + w;
-            // At the bottom of the area: the legend sits at the top right.
+            // At the bottom of the area (the legend avoids covering them, see LegendPlacement).
             dl->AddText(ImVec2(px, area.Max.y - font * (1.15f + row * 1.1f)), it.color, it.notes[i].c_str());
           }
         }
@@ -704,10 +716,12 @@ void EndPlot() {
     if (best_item) {
       ImVec2 p = info.DataToPixel(best_item->x[best_i], best_item->y[best_i]);
       dl->AddCircle(p, 5.0f, best_item->color, 12, 2.0f);
-      ImGui::BeginTooltip();
-      ImGui::TextUnformatted(best_item->display.c_str());
-      ImGui::Text("x = %.6g   y = %.6g", best_item->x[best_i], best_item->y[best_i]);
-      ImGui::EndTooltip();
+      // "<curve>: x = 41.239 rad/s, y = -180 deg", the units from the axis labels.
+      const std::string name = best_item->display.empty() ? g.title : best_item->display;
+      g_hover_text = (name.empty() ? std::string() : name + ": ") + "x = " +
+                     detail::ReadoutValue(best_item->x[best_i], detail::AxisUnitText(ax.label, ax.unit), ax.unit) + ", y = " +
+                     detail::ReadoutValue(best_item->y[best_i], detail::AxisUnitText(ay.label, ay.unit), ay.unit);
+      ImGui::SetTooltip("%s", g_hover_text.c_str());
     }
   }
   dl->PopClipRect();
@@ -731,7 +745,7 @@ void EndPlot() {
     break;
   }
 
-  // ---- legend (top right, inside); click an entry to hide/show its item ----
+  // ---- legend (inside, in the corner covering the least data); click an entry to hide/show its item ----
   if (g.legend && !(g.flags & kPlotFlags_NoLegend)) {
     std::vector<const Item*> entries;
     for (const Item& it : g.items)
@@ -740,15 +754,54 @@ void EndPlot() {
       float w = 0.0f;
       for (const Item* it : entries) w = std::max(w, ImGui::CalcTextSize(it->display.c_str()).x);
       const float row = font * 1.25f, swatch = font * 1.6f, pad = font * 0.4f;
-      ImVec2 bmax(area.Max.x - pad, area.Min.y + pad + row * entries.size() + pad);
-      ImVec2 bmin(bmax.x - (w + swatch + 3 * pad), area.Min.y + pad);
+      // The corner where the box hides the fewest drawn points: the samples of every visible
+      // curve (segments subdivided every few pixels) and the marker-line notes at the bottom.
+      std::vector<ImVec2> drawn;
+      for (const Item& it : g.items) {
+        if (st.hidden[it.label]) continue;
+        if (it.kind == ItemKind::kVLines) {
+          for (int i = 0; i < it.n; ++i) {
+            if (it.notes.empty() || it.notes[i].empty() || !Usable(it.x[i], ax.scale)) continue;
+            const float px = info.DataToPixel(it.x[i], st.y_min).x;
+            const float tw = ImGui::CalcTextSize(it.notes[i].c_str()).x;
+            for (float dx = 0; dx <= tw; dx += 3.0f)  // a note weighs as much as its text is long
+              drawn.push_back(ImVec2(px + 3.0f + dx, area.Max.y - font * 0.6f));
+          }
+          continue;
+        }
+        if (it.kind == ItemKind::kHeatmap || !it.y) continue;
+        ImVec2 prev;
+        bool have_prev = false;
+        for (int i = 0; i < it.n; ++i) {
+          if (!Usable(it.x[i], ax.scale) || !Usable(it.y[i], ay.scale)) { have_prev = false; continue; }
+          const ImVec2 q = info.DataToPixel(it.x[i], it.y[i]);
+          if (have_prev && it.kind == ItemKind::kLine) {
+            const float len = std::hypot(q.x - prev.x, q.y - prev.y);
+            const int steps = std::min(200, (int)(len / 4.0f));
+            for (int k = 1; k < steps; ++k)
+              drawn.push_back(ImVec2(prev.x + (q.x - prev.x) * k / steps, prev.y + (q.y - prev.y) * k / steps));
+          }
+          drawn.push_back(q);
+          prev = q;
+          have_prev = true;
+        }
+      }
+      // Entries that do not fit the area's height go into further columns (11 overlaid
+      // responses in a short panel stay readable instead of running off the area).
+      const size_t per_col = std::max<size_t>(1, (size_t)((area.GetHeight() - 3 * pad) / row));
+      const size_t ncols = (entries.size() + per_col - 1) / per_col;
+      const size_t nrows = (entries.size() + ncols - 1) / ncols;
+      const float col_w = w + swatch + 3 * pad;
+      const ImVec2 box(col_w * ncols, row * nrows + pad);
+      const ImRect placed = LegendPlacement(area, box, pad, drawn);
+      ImVec2 bmin = placed.Min, bmax = placed.Max;
       dl->AddRectFilled(bmin, bmax, IM_COL32(255, 255, 255, 225));
       dl->AddRect(bmin, bmax, IM_COL32(0, 0, 0, 80));
       for (size_t k = 0; k < entries.size(); ++k) {
         const Item* it = entries[k];
         bool hidden = st.hidden[it->label];
-        float y = bmin.y + pad + row * (k + 0.5f);
-        ImVec2 a(bmin.x + pad, y), b(bmin.x + pad + swatch, y);
+        const float y = bmin.y + pad + row * (k % nrows + 0.5f), x0 = bmin.x + col_w * (k / nrows);
+        ImVec2 a(x0 + pad, y), b(x0 + pad + swatch, y);
         ImU32 c = hidden ? IM_COL32(180, 180, 180, 255) : it->color;
         if (it->kind == ItemKind::kBars || it->kind == ItemKind::kHeatmap) {
           dl->AddRectFilled(ImVec2(a.x, y - row * 0.3f), ImVec2(b.x, y + row * 0.3f),
@@ -765,7 +818,7 @@ void EndPlot() {
         }
         dl->AddText(ImVec2(b.x + pad, y - font * 0.5f), hidden ? IM_COL32(150, 150, 150, 255) : col_text,
                     it->display.c_str());
-        ImRect hit(ImVec2(bmin.x, y - row * 0.5f), ImVec2(bmax.x, y + row * 0.5f));
+        ImRect hit(ImVec2(x0, y - row * 0.5f), ImVec2(x0 + col_w, y + row * 0.5f));
         if (interactive && hit.Contains(io.MousePos) && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
           st.hidden[it->label] = !hidden;
       }

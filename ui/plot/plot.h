@@ -14,6 +14,7 @@
 #pragma once
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImRect
 
 #include <string>
 #include <vector>
@@ -23,8 +24,9 @@ namespace ew::plot {
 enum class Axis { kX, kY };
 enum class Scale { kLinear, kLog10 };
 /// Tick-label convention of an axis: plain numbers, dB (ticks at multiples of 10 dB where that
-/// fits) or degrees (ticks at multiples of 15°, 30°, 45°, 90° or 180°).
-enum class Unit { kPlain, kDecibel, kDegree };
+/// fits), degrees (ticks at multiples of 15°, 30°, 45°, 90° or 180°) or integers (mode numbers,
+/// iterations: ticks only at whole numbers).
+enum class Unit { kPlain, kDecibel, kDegree, kInteger };
 enum class LineStyle { kSolid, kDashed, kDotted };
 enum class Marker { kNone, kCircle, kSquare, kDiamond, kCross };
 
@@ -96,6 +98,15 @@ void PlotHeatmap(const char* label, const double* values, int rows, int cols, do
 /// piecewise-linear approximation of matplotlib's viridis (readable in grey scale too).
 ImU32 HeatmapColor(double t);
 void EndPlot();
+
+/// The hover read-out of this frame ("<curve>: x = 41.24 rad/s, y = -180 deg", units from the
+/// axis labels' "[unit]"), empty when nothing is hovered; kept until the next NewFrame.
+const std::string& HoverText();
+
+/// The legend's box inside a data area: the corner (top right, top left, bottom right, bottom
+/// left, in that order of preference) whose box of `size` covers the fewest of `points` (pixel
+/// positions of the drawn data); `pad` from the area's edges. Exposed for tests.
+ImRect LegendPlacement(const ImRect& area, ImVec2 size, float pad, const std::vector<ImVec2>& points);
 
 /// The information of the plots drawn in the previous frame (and this frame so far).
 const std::vector<PlotInfo>& FramePlots();
