@@ -11,6 +11,7 @@
 #include "core/input_error.h"
 #include "core/versions.h"
 #include "platform.h"
+#include "views/result_table.h"
 
 namespace ew::ui {
 
@@ -640,51 +641,39 @@ void App::ResultsView() {
   }
   ImGui::Text("%s (%s): %s", r->study_name.c_str(), r->study_type.c_str(), ToString(r->status));
   if (!r->message.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1), "%s", r->message.c_str());
-  if (ImGui::BeginTabBar("##result_tabs")) {
+  // Tabs keep their whole labels (scroll arrows and a list instead of cut labels).
+  if (ImGui::BeginTabBar("##result_tabs", ImGuiTabBarFlags_FittingPolicyScroll | ImGuiTabBarFlags_TabListPopupButton)) {
     for (auto& slot : views_) {
       if (!slot.view->result_tab() || !slot.view->Serves(r->study_type)) continue;
-      if (ImGui::BeginTabItem(slot.view->result_tab())) {
+      const bool open = ImGui::BeginTabItem(slot.view->result_tab());
+      TabLabelTooltip(slot.view->result_tab());
+      if (open) {
         slot.view->DrawResultTab(*r);
         ImGui::EndTabItem();
       }
     }
-    if (ImGui::BeginTabItem("Quantities")) {
-      if (ImGui::BeginTable("q", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders)) {
-        for (const auto& [k, v] : r->quantities) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(k.c_str());
-          ImGui::TableNextColumn();
-          ImGui::Text("%.10g", v);
-        }
-        ImGui::EndTable();
-      }
+    const bool quantities = ImGui::BeginTabItem("Quantities");
+    TabLabelTooltip("Quantities");
+    if (quantities) {
+      automation_["Study results>Quantities>Copy as text"] = DrawQuantities(r->quantities);
       ImGui::EndTabItem();
     }
     for (const auto& [name, table] : r->tables) {
-      if (!ImGui::BeginTabItem(name.c_str())) continue;
-      if (ImGui::BeginTable(name.c_str(), (int)std::max<size_t>(1, table.columns.size()),
-                            ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY)) {
-        for (const auto& c : table.columns) ImGui::TableSetupColumn(c.c_str());
-        ImGui::TableHeadersRow();
-        for (const auto& row : table.rows) {
-          ImGui::TableNextRow();
-          for (const auto& cell : row) {
-            ImGui::TableNextColumn();
-            if (cell.is_number()) ImGui::Text("%.8g", cell.get<double>());
-            else ImGui::TextUnformatted(cell.is_string() ? cell.get<std::string>().c_str() : cell.dump().c_str());
-          }
-        }
-        ImGui::EndTable();
-      }
+      const bool open = ImGui::BeginTabItem(name.c_str());
+      TabLabelTooltip(name);
+      Mark("Study results>" + name);
+      if (!open) continue;
+      automation_["Study results>" + name + ">Copy as text"] = DrawResultTable(name.c_str(), table);
       ImGui::EndTabItem();
     }
     for (const Figure& f : r->figures) {
       const bool select = select_figure_ == f.name;
       if (select) select_figure_.clear();
-      if (!ImGui::BeginTabItem(("figure: " + f.name).c_str(), nullptr,
-                               select ? ImGuiTabItemFlags_SetSelected : 0))
-        continue;
+      const std::string tab = "figure: " + f.name;
+      const bool open = ImGui::BeginTabItem(tab.c_str(), nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+      TabLabelTooltip(tab);
+      Mark("Study results>" + tab);
+      if (!open) continue;
       bool do_export = ImGui::SmallButton("Export PNG");
       ImVec2 a = ImGui::GetCursorScreenPos();
       ImVec2 avail = ImGui::GetContentRegionAvail();

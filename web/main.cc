@@ -15,6 +15,8 @@
 #include "app.h"
 #include "gl_headers.h"
 #include "core/json_reader.h"
+#include "plot/plot.h"
+#include "views/readouts.h"
 
 namespace {
 ew::ui::App* g_app = nullptr;
@@ -125,6 +127,16 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   if (g_app)
     for (const auto& [k, r] : g_app->automation_items()) items[k] = {r.first.x, r.first.y, r.second.x, r.second.y};
   j["items"] = items;
+  // What the user reads: the plot hover read-out of the last frame and the published read-outs
+  // (the Bode window's peak line, the text of the last "Copy as text").
+  j["hover"] = ew::plot::HoverText();
+  j["readouts"] = ew::ui::Readouts();
+  ew::io::Json plots = ew::io::Json::array();  // where the last frame's plots landed
+  for (const auto& p : ew::plot::FramePlots())
+    plots.push_back({{"area", {p.area_min.x, p.area_min.y, p.area_max.x, p.area_max.y}},
+                     {"x", {p.x_min, p.x_max}}, {"y", {p.y_min, p.y_max}},
+                     {"xlog", p.x_scale == ew::plot::Scale::kLog10}, {"ylog", p.y_scale == ew::plot::Scale::kLog10}});
+  j["plots"] = plots;
   ew::io::Json jobs = ew::io::Json::array();
   if (g_app)
     for (const auto& [name, progress, stage] : g_app->RunningJobs())

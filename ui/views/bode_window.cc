@@ -1,6 +1,10 @@
 #include "views/bode_window.h"
 
+#include <string>
 #include <vector>
+
+#include "study/readout.h"
+#include "views/readouts.h"
 
 namespace ew::ui {
 
@@ -94,10 +98,23 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
     ImGui::TextDisabled("computing...");
     return;
   }
+  // The peak as a reader wants it: with a rigid-body mode the gain grows without bound towards
+  // 0 rad/s, and the study reports the resonance peak instead (engine/study/bode_study.cc).
   const double* peak = r->Find("peak_gain_db");
   const double* wp = r->Find("peak_frequency_rad_s");
+  const bool unbounded = r->Find("poles_at_origin") != nullptr;
+  std::string readout;
+  if (peak && wp)
+    readout = (unbounded ? "resonance peak " : "peak ") + FormatSignificant(*peak, 4) + " dB at " +
+              FormatSignificant(*wp, 4) + " rad/s";
+  if (unbounded) readout += std::string(readout.empty() ? "" : "; ") + "gain unbounded towards 0 rad/s";
+  PublishReadout("bode", readout);
+  // On the channel line if it fits beside the Export button, else on a line of its own (never
+  // cut by the button).
   ImGui::SameLine();
-  if (peak && wp) ImGui::Text("   peak %.2f dB at %.4g rad/s", *peak, *wp);
+  const float room = ImGui::GetWindowWidth() - 120 * host.ui_scale - ImGui::GetCursorPosX();
+  if (ImGui::CalcTextSize(("   " + readout).c_str()).x > room) ImGui::NewLine();
+  ImGui::Text("   %s", readout.c_str());
   if (const Figure* f = r->FindFigure("bode")) {
     ImGui::SameLine(ImGui::GetWindowWidth() - 110 * host.ui_scale);
     bool do_export = ImGui::SmallButton("Export PNG");
