@@ -96,9 +96,9 @@ TEST(BodeOverlay, TwoMassFigure2_5ElevenMasses) {
       const double d = std::remainder(ph.y[k] - std::arg(g) * 180 / M_PI, 360.0);
       ASSERT_NEAR(d, 0.0, 1e-7) << "m = " << m << " w = " << mag.x[k];
     }
-    // ±180° (double integrator) at 1 rad/s; the resonance takes 180° off and the zero at
-    // k/c = ω1/(2ζ) gives back between 0° and 90° up to 1000 rad/s (the series is unwrapped).
-    EXPECT_NEAR(std::remainder(ph.y.front() + 180.0, 360.0), 0.0, 0.1);
+    // −180° (double integrator, on MATLAB's branch) at 1 rad/s; the resonance takes 180° off and
+    // the zero at k/c = ω1/(2ζ) gives back between 0° and 90° up to 1000 rad/s (unwrapped).
+    EXPECT_NEAR(ph.y.front(), -180.0, 0.1);
     EXPECT_GT(ph.y.front() - ph.y.back(), 90.0);
     EXPECT_LT(ph.y.front() - ph.y.back(), 180.0);
   }
