@@ -83,8 +83,9 @@ std::pair<ImVec2, ImVec2> DrawQuantities(const std::vector<std::pair<std::string
 }
 
 void TabLabelTooltip(const std::string& label) {
+  // A tab that shows its whole label is its label's width plus the frame padding on both sides.
   if (ImGui::IsItemHovered() && ImGui::CalcTextSize(label.c_str()).x + 2 * ImGui::GetStyle().FramePadding.x >
-                                    ImGui::GetItemRectSize().x - 1.0f)
+                                    ImGui::GetItemRectSize().x + 0.5f)
     ImGui::SetTooltip("%s", label.c_str());
 }
 
