@@ -38,16 +38,19 @@ test('Bode read-outs of a plant with a rigid-body mode', async () => {
   await openExample(page, 'two_mass.json');
   let st = await waitFor(page, (s) => /gain unbounded/.test((s.readouts || {}).bode || ''), 'the Bode read-out');
   assert.match(st.readouts.bode, /^resonance peak -\d+(\.\d+)? dB at 42\.\d+ rad\/s; gain unbounded towards 0 rad\/s$/);
-  // The Study results window opens over the left of the Bode plot: closed through the View menu.
-  await clickItem(page, 'View');
-  await clickItem(page, 'View>Study results');
-  st = await waitFor(page, (s) => !s.windows.includes('Study results'), 'the results window to close', 10000);
+  // The Study results window, where open, lies over the left of the Bode plot: closed through the
+  // View menu.
+  if (st.windows.includes('Study results')) {
+    await clickItem(page, 'View');
+    await clickItem(page, 'View>Study results');
+    st = await waitFor(page, (s) => !s.windows.includes('Study results'), 'the results window to close', 10000);
+  }
   // The phase panel: a log-frequency plot whose range reaches below -300 deg.
   const phase = st.plots.find((p) => p.xlog && !p.ylog && p.y[0] < -300 && p.y[1] > -200);
   assert.ok(phase, JSON.stringify(st.plots));
   const [x0, y0, x1, y1] = phase.area;
   const py = y0 + (phase.y[1] - -180) / (phase.y[1] - phase.y[0]) * (y1 - y0);
-  await page.mouse.move((x0 + 1) / st.dpr, py / st.dpr);
+  await page.mouse.move(x0 / st.dpr, py / st.dpr);  // the first sample lies on the left edge
   st = await waitFor(page, (s) => s.hover !== '', 'a hover read-out', 10000);
   // The window draws the project's overlay (study bode_masses): curves named by their mass.
   const m = st.hover.match(/^m = [\d.]+: x = 1 rad\/s, y = (-?[\d.]+) deg$/);
