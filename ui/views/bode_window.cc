@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "widget_sizes.h"
 #include "study/readout.h"
 #include "views/readouts.h"
+#include "widget_sizes.h"
 
 namespace ew::ui {
 
