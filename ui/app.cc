@@ -372,91 +372,109 @@ void App::Frame() {
   automation_.clear();  // only what this frame draws is clickable for the browser tests
   PollJobs();
   MenuBar();
-  // Layout below the menu bar. WorkPos only accounts for the menu bar from the next frame on,
-  // so the offset is taken from the menu bar height directly.
+  // The tiled layout (ui/layout.h) in the work area below the menu bar. WorkPos only accounts
+  // for the menu bar from the next frame on, so the offset is taken from its height directly.
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float menu_h = ImGui::GetFrameHeight();
-  const ImVec2 o(vp->Pos.x, vp->Pos.y + menu_h);
-  const float W = vp->Size.x, H = vp->Size.y - menu_h;
-  const ImGuiCond cond = fixed_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
-  const float left_w = std::max(260.0f, W * 0.30f);
-  const float log_h = std::max(120.0f, H * 0.22f);
-  if (show_project_) {
-    ImGui::SetNextWindowPos(o, cond);
-    ImGui::SetNextWindowSize(ImVec2(left_w, H - log_h), cond);
-    ProjectPanel();
+  layout_.BeginFrame(ImVec2(vp->Pos.x, vp->Pos.y + menu_h), ImVec2(vp->Size.x, vp->Size.y - menu_h),
+                     options_.ui_scale, TiledWindows(), fixed_layout_);
+  const StructureEditor::ApplyFn apply = [this](const std::string& text) { return ApplyProjectText(text); };
+  if (Drawn(&show_project_)) layout_.Place("Project"), ProjectPanel();
+  if (Drawn(&show_log_)) layout_.Place("Log"), LogPanel();
+  if (Drawn(&show_bode_)) layout_.Place("Bode plot"), BodeView();
+  if (Drawn(&show_results_)) layout_.Place("Study results"), ResultsView();
+  if (Drawn(&show_structure_)) {
+    layout_.Place("Structure editor");
+    structure_editor_.Draw(project(), &show_structure_, Placement("Structure editor"), apply);
   }
-  if (show_log_) {
-    ImGui::SetNextWindowPos(ImVec2(o.x, o.y + H - log_h), cond);
-    ImGui::SetNextWindowSize(ImVec2(W, log_h), cond);
-    LogPanel();
+  // A closed editor (its close button, or ShowWindow) applies its valid pending edit.
+  if (structure_was_open_ && !show_structure_) structure_editor_.ApplyPending(project(), apply);
+  structure_was_open_ = show_structure_;
+  if (Drawn(&show_mode_shapes_)) {
+    layout_.Place("Mode shapes");
+    mode_shapes_.Draw(project(), &show_mode_shapes_, Placement("Mode shapes"));
   }
-  if (show_bode_) {
-    ImGui::SetNextWindowPos(ImVec2(o.x + left_w, o.y), cond);
-    ImGui::SetNextWindowSize(ImVec2(W - left_w, H - log_h), cond);
-    BodeView();
-  }
-  if (show_results_ && !fixed_layout_) {
-    // Over the Bode view, slightly offset, so that both stay reachable.
-    ImGui::SetNextWindowPos(ImVec2(o.x + left_w + 40, o.y + 40), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2((W - left_w) * 0.85f, (H - log_h) * 0.85f), ImGuiCond_FirstUseEver);
-    ResultsView();
-  }
-  {
-    // The structure editor and the mode shapes over the main area (beside the Project panel);
-    // both open: the editor above, the mode shapes below.
-    const float w = W - left_w, h = H - log_h, split = show_structure_ && show_mode_shapes_ ? 0.5f : 1.0f;
-    if (show_structure_)
-      structure_editor_.Draw(project(), &show_structure_,
-                             {ImVec2(o.x + left_w, o.y), ImVec2(w, h * split), cond, fixed_layout_, options_.ui_scale},
-                             [this](const std::string& text) { return ApplyProjectText(text); });
-    if (show_mode_shapes_)
-      mode_shapes_.Draw(project(), &show_mode_shapes_,
-                        {ImVec2(o.x + left_w, o.y + h * (1 - split)), ImVec2(w, h * split), cond, fixed_layout_,
-                         options_.ui_scale});
-  }
-  if (show_solver_ && !fixed_layout_) SolverPanel();
+  if (Drawn(&show_solver_)) layout_.Place("Solver progress"), SolverPanel();
   for (auto& slot : views_)
-    if (slot.open && slot.view->panel_title()) StudyPanelWindow(slot);
+    if (Drawn(&slot.open)) layout_.Place(slot.view->panel_title()), StudyPanelWindow(slot);
+  if (show_about_) layout_.Place("About eigenwork");
   if (show_about_) AboutWindow();
   if (show_demo_) ImGui::ShowDemoWindow(&show_demo_);
+  // Where each window landed and which one has the focus, for the browser tests.
+  for (const TiledWindow& w : TiledWindows()) {
+    Tile r;
+    if (WindowRect(w.title, &r)) automation_["Window>" + w.title] = {r.pos, r.max()};
+  }
+  if (Tile r; WindowRect(FocusedWindow(), &r)) automation_["Focused>" + FocusedWindow()] = {r.pos, r.max()};
   FileDialog();
 }
 
 void App::Mark(const std::string& name) { automation_[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
 
-// The one list of the workbench's windows (the View menu's order); `Self` is App or const App.
+// The one list of the workbench's windows (the View menu's order) with the slot each is tiled
+// into (ui/layout.h); `Self` is App or const App.
 template <class Self>
 auto App::WindowsOf(Self& app) {
   using Flag = std::conditional_t<std::is_const_v<Self>, const bool*, bool*>;
-  std::vector<std::pair<std::string, Flag>> w = {
-      {"Project", &app.show_project_},         {"Bode plot", &app.show_bode_},
-      {"Study results", &app.show_results_},   {"Mode shapes", &app.show_mode_shapes_},
-      {"Structure editor", &app.show_structure_}, {"Log", &app.show_log_},
-      {"Solver progress", &app.show_solver_}};
+  std::vector<WindowEntry<Flag>> w = {
+      {"Project", &app.show_project_, Slot::kLeft},
+      {"Bode plot", &app.show_bode_, Slot::kCentre},
+      {"Study results", &app.show_results_, Slot::kCentre},
+      {"Mode shapes", &app.show_mode_shapes_, Slot::kCentre},
+      {"Structure editor", &app.show_structure_, Slot::kRight},
+      {"Log", &app.show_log_, Slot::kBottom},
+      {"Solver progress", &app.show_solver_, Slot::kRight}};
   for (auto& slot : app.views_)
-    if (slot.view->panel_title()) w.emplace_back(slot.view->panel_title(), &slot.open);
-  w.emplace_back("About eigenwork", &app.show_about_);
+    if (slot.view->panel_title()) w.push_back({slot.view->panel_title(), &slot.open, Slot::kRight});
+  w.push_back({"About eigenwork", &app.show_about_, Slot::kFloating});
   return w;
 }
 
-std::vector<std::pair<std::string, bool*>> App::Windows() { return WindowsOf(*this); }
+std::vector<std::pair<std::string, bool*>> App::Windows() {
+  std::vector<std::pair<std::string, bool*>> out;
+  for (const auto& w : WindowsOf(*this)) out.emplace_back(w.title, w.shown);
+  return out;
+}
+
+// Whether a window of the table is open and drawn: the solver panel only while something runs
+// or a solver history exists; the headless screenshot draws neither it nor the results.
+bool App::Drawn(const bool* shown) const {
+  if (!*shown) return false;
+  if (shown == &show_solver_) return !fixed_layout_ && !(jobs_.empty() && last_solve_.series.empty());
+  return shown != &show_results_ || !fixed_layout_;
+}
+
+std::vector<TiledWindow> App::TiledWindows() const {
+  std::vector<TiledWindow> out;
+  for (const auto& w : WindowsOf(*this))
+    if (Drawn(w.shown)) out.push_back({w.title, w.slot, WindowCollapsed(w.title)});
+  return out;
+}
+
+ViewPlacement App::Placement(const std::string& title) {
+  ViewPlacement p;
+  Tile tile;
+  if (layout_.TileOf(title, &tile, &p.cond)) p.pos = tile.pos, p.size = tile.size;
+  p.fixed_layout = fixed_layout_;
+  p.ui_scale = options_.ui_scale;
+  return p;
+}
 
 std::vector<std::string> App::OpenWindows() const {
   std::vector<std::string> open;
-  for (const auto& [title, shown] : WindowsOf(*this)) {
-    if (!*shown) continue;
+  for (const auto& w : WindowsOf(*this)) {
+    if (!*w.shown) continue;
     // The solver panel shows only while something runs or a solver history exists.
-    if (shown == &show_solver_ && jobs_.empty() && last_solve_.series.empty()) continue;
-    open.push_back(title);
+    if (w.shown == &show_solver_ && jobs_.empty() && last_solve_.series.empty()) continue;
+    open.push_back(w.title);
   }
   return open;
 }
 
 bool App::ShowWindow(const std::string& title, bool show) {
-  for (auto& [t, shown] : Windows()) {
-    if (t != title || shown == &show_solver_) continue;
-    *shown = show;
+  for (auto& w : WindowsOf(*this)) {
+    if (w.title != title || w.shown == &show_solver_) continue;
+    *w.shown = show;
     return true;
   }
   return false;
@@ -492,12 +510,19 @@ void App::MenuBar() {
     ImGui::EndMenu();
   }
   if (menu("View", "View")) {
-    for (auto& [title, shown] : Windows()) {
-      if (shown == &show_about_) continue;  // in the Help menu
-      ImGui::MenuItem(title.c_str(), nullptr, shown);
-      Mark("View>" + title);
+    for (auto& w : WindowsOf(*this)) {
+      if (w.slot == Slot::kFloating) continue;  // About: in the Help menu
+      // A check mark on the open ones; choosing an open window raises and focuses it (its own
+      // close button closes it).
+      if (ImGui::MenuItem(w.title.c_str(), nullptr, Drawn(w.shown))) {
+        if (*w.shown) layout_.Raise(w.title);
+        *w.shown = true;
+      }
+      Mark("View>" + w.title);
     }
     ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) layout_.Reset();
+    Mark("View>Reset layout");
     ImGui::MenuItem("ImGui demo", nullptr, &show_demo_);
     ImGui::EndMenu();
   }
@@ -700,15 +725,6 @@ void App::ResultsView() {
 // Live view of running studies: progress, stage, solver iterations (cost and infeasibility) and
 // cancel. Shown only while something runs or a solver history exists.
 void App::SolverPanel() {
-  if (jobs_.empty() && last_solve_.series.empty()) return;
-  // First shown in the lower right, over the plots, so that the project panel's study table
-  // (with its own Run/Cancel buttons) stays visible.
-  const ImVec2 size(460 * options_.ui_scale, 380 * options_.ui_scale);
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float margin = 12 * options_.ui_scale;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x - size.x - margin,
-                                 vp->Pos.y + vp->Size.y * 0.78f - size.y), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Solver progress", &show_solver_)) { ImGui::End(); return; }
   SolverHistory live;
   for (const auto& run : jobs_) {

@@ -15,6 +15,7 @@
 
 #include "figure_view.h"
 #include "job.h"
+#include "layout.h"
 #include "mode_shape_view.h"
 #include "structure_editor.h"
 #include "io/project.h"
@@ -116,8 +117,18 @@ class App {
   void SolverPanel();
   struct ViewSlot;
   void StudyPanelWindow(ViewSlot& slot);
+  // The window table: title, open flag and layout slot of every window (the View menu's order).
+  template <class Flag>
+  struct WindowEntry {
+    std::string title;
+    Flag shown;
+    Slot slot;
+  };
   template <class Self>
   static auto WindowsOf(Self& app);
+  bool Drawn(const bool* shown) const;  // open and drawn this frame
+  std::vector<TiledWindow> TiledWindows() const;
+  ViewPlacement Placement(const std::string& title);
   /// Replaces the settings of study `name` (validated with the whole project); drops that study's
   /// result only. "" when applied, else the reason (the open project is kept).
   std::string ApplyStudySettings(const std::string& name, const io::Json& settings);
@@ -176,6 +187,8 @@ class App {
   std::string select_figure_;  // a figure tab the Study results window selects once
   StructureEditor structure_editor_;  // ui/structure_editor.h
   bool show_structure_ = false;
+  bool structure_was_open_ = false;  // in the last frame: a close applies its pending edit
+  Layout layout_;                    // ui/layout.h
   // native file dialog
   enum class DialogMode { kNone, kOpen, kSaveAs, kExport } dialog_ = DialogMode::kNone;
   std::string dialog_dir_, dialog_file_;

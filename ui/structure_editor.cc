@@ -202,6 +202,20 @@ struct CanvasArea {
   ImDrawList* dl = nullptr;
 };
 
+// The form beside the drawing when the window is wide enough for both, else above it (a tile of
+// the workbench's right column is narrow): the form gets 60 % of the height, the drawing the rest.
+struct FormSplit {
+  bool stacked = false;
+  ImVec2 form;  // the size of the form's child window
+};
+
+FormSplit SplitForm(float form_w) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float min_drawing_w = 260.0f * std::max(1.0f, ImGui::GetFontSize() / 15.0f);
+  if (avail.x >= form_w + min_drawing_w) return {false, ImVec2(form_w, 0)};
+  return {true, ImVec2(0, std::floor(avail.y * 0.6f))};
+}
+
 CanvasArea BeginCanvasArea(const char* id) {
   CanvasArea c;
   c.a = ImGui::GetCursorScreenPos();
@@ -276,6 +290,16 @@ void StructureEditor::ApplyNow() {
     synced_ = model_;
     pending_ = false;
   }
+}
+
+void StructureEditor::ApplyPending(const io::Project* project, const ApplyFn& apply) {
+  if (!project || !have_model_ || !auto_apply_ || !pending_ || !error_.empty()) return;
+  // Only onto the model the edits started from (not onto a project opened since).
+  if (!project->document.contains("model") || project->document["model"] != synced_) return;
+  project_ = project;
+  apply_ = &apply;
+  ApplyNow();
+  apply_ = nullptr;
 }
 
 bool StructureEditor::FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const {
@@ -439,7 +463,8 @@ void StructureEditor::BlockEditor() {
   const structure::BlockWithHoleSpec d;  // Table 6-1 defaults
 
   const float form_w = 330.0f * std::max(1.0f, ImGui::GetFontSize() / 15.0f);
-  ImGui::BeginChild("##block_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##block_form", split.form, false);
   Section("Geometry");
   Number("Lx [m]", p + ".Lx", b, "Lx", d.Lx);
   Number("Ly [m]", p + ".Ly", b, "Ly", d.Ly);
@@ -549,7 +574,7 @@ void StructureEditor::BlockEditor() {
     ImGui::Text("mass %.6g kg, about %ld dofs", mass, 2L * g.nx * g.ny);
   }
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##block_preview", ImVec2(0, 0), true);
   if (have_block_)
     BlockPreview(last_block_, ImGui::GetContentRegionAvail());
@@ -706,7 +731,8 @@ void StructureEditor::LumpedEditor() {
   io::Json& masses = net["masses"];
   const std::string p = "model.network";
   const float form_w = std::max(380.0f, ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::BeginChild("##lumped_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##lumped_form", split.form, false);
 
   // Which masses carry a force / a sensor (model.modal.actuators / sensors are mass indices).
   auto has_channel = [&](const char* list, int i) {
@@ -828,7 +854,7 @@ void StructureEditor::LumpedEditor() {
   }
   ModalSection();
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##lumped_drawing", ImVec2(0, 0), true);
   LumpedDrawing(ImGui::GetContentRegionAvail());
   ImGui::EndChild();
@@ -963,7 +989,8 @@ void StructureEditor::BeamEditor() {
   io::Json& els = beam["elements"];
   const std::string p = "model.beam";
   const float form_w = std::max(420.0f, ImGui::GetContentRegionAvail().x * 0.55f);
-  ImGui::BeginChild("##beam_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##beam_form", split.form, false);
   Section("Elements (node e to node e+1)");
   int remove = -1;
   if (ImGui::BeginTable("##elements", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
@@ -1117,7 +1144,7 @@ void StructureEditor::BeamEditor() {
   FieldError("model.output_names");
   ModalSection();
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##beam_drawing", ImVec2(0, 0), true);
   BeamDrawing(ImGui::GetContentRegionAvail());
   ImGui::EndChild();

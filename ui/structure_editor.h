@@ -41,6 +41,9 @@ class StructureEditor {
   using ApplyFn = std::function<std::string(const std::string& project_text)>;
 
   void Draw(const io::Project* project, bool* open, const ViewPlacement& placement, const ApplyFn& apply);
+  /// The window was closed: a valid edit not applied yet is applied now (when auto-apply is on,
+  /// as leaving its field would have; with it off the edit stays in the form for Apply).
+  void ApplyPending(const io::Project* project, const ApplyFn& apply);
 
   /// The working copy and its validation (for tests and the headless screenshot).
   const io::Json& model() const { return model_; }
