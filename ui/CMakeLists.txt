@@ -4,7 +4,7 @@ set(EW_IMGUI_BACKENDS ${IMGUI_SRC}/backends)
 # Views of study types live in views/, one file each, and register themselves
 # (views/study_view.h): the folder is globbed and the archive linked whole, as the engine's.
 file(GLOB EW_UI_VIEWS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cc)
-add_library(ew_ui_lib STATIC app.cc figure_view.cc job.cc layout.cc mode_shape_view.cc structure_editor.cc plot/plot.cc
+add_library(ew_ui_lib STATIC app.cc candidate_check.cc figure_view.cc job.cc layout.cc mode_shape_view.cc structure_editor.cc plot/plot.cc
             platform_common.cc ${EW_UI_VIEWS}
             $<IF:$<BOOL:${EIGENWORK_WASM}>,platform_web.cc,platform_native.cc>)
 target_include_directories(ew_ui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

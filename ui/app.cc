@@ -370,6 +370,7 @@ void App::AfterRender(int fb_w, int fb_h) {
 void App::Frame() {
   plot::NewFrame();
   automation_.clear();  // only what this frame draws is clickable for the browser tests
+  automation_texts_.clear();
   PollJobs();
   MenuBar();
   // The tiled layout (ui/layout.h) in the work area below the menu bar. WorkPos only accounts
@@ -386,6 +387,9 @@ void App::Frame() {
   if (Drawn(&show_structure_)) {
     layout_.Place("Structure editor");
     structure_editor_.Draw(project(), &show_structure_, Placement("Structure editor"), apply);
+    for (const auto& [path, rect] : structure_editor_.field_rects()) automation_["Structure editor>" + path] = rect;
+    if (ImVec2 a, b; structure_editor_.MessageRect(&a, &b)) automation_["Structure editor>message"] = {a, b};
+    if (!structure_editor_.hint().empty()) automation_texts_["Structure editor>hint"] = structure_editor_.hint();
   }
   // A closed editor (its close button, or ShowWindow) applies its valid pending edit.
   if (structure_was_open_ && !show_structure_) structure_editor_.ApplyPending(project(), apply);

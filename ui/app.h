@@ -90,6 +90,8 @@ class App {
   /// Screen rectangles (framebuffer pixels) of named menu entries from the last frame, and the
   /// titles of the open windows: what browser tests use to click through the UI.
   const std::map<std::string, std::pair<ImVec2, ImVec2>>& automation_items() const { return automation_; }
+  /// Texts the last frame showed only while hovering (e.g. "Structure editor>hint").
+  const std::map<std::string, std::string>& automation_texts() const { return automation_texts_; }
   std::vector<std::string> OpenWindows() const;
   /// Running studies (name, progress in [0, 1], stage) for the page and the browser tests.
   std::vector<std::tuple<std::string, double, std::string>> RunningJobs() const;
@@ -144,6 +146,7 @@ class App {
   void ProjectChanged();
   void Mark(const std::string& name);
   std::map<std::string, std::pair<ImVec2, ImVec2>> automation_;
+  std::map<std::string, std::string> automation_texts_;
 
   Options options_;
   bool fonts_dirty_ = true;

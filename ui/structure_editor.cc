@@ -28,6 +28,7 @@ constexpr ImU32 kActuator = IM_COL32(214, 39, 40, 255);  // figure 6-1: red dot
 constexpr ImU32 kSensor = IM_COL32(44, 160, 44, 255);    // figure 6-1: green dot
 constexpr ImU32 kSpring = IM_COL32(60, 60, 60, 255);
 constexpr ImU32 kHighlight = IM_COL32(255, 127, 14, 255);
+constexpr ImU32 kErrorMark = IM_COL32(204, 26, 26, 255);  // a node the project would refuse
 
 // A heading over a group of fields (ImGui 1.86 has no SeparatorText).
 void Section(const char* title) {
@@ -315,16 +316,37 @@ bool StructureEditor::HasError(const std::string& path) const {
   return error_path_.size() == path.size() || error_path_[path.size()] == '.' || error_path_[path.size()] == '[';
 }
 
+// The message of the field in error, once per frame: full width under the field, or in a table
+// in a row of its own under the current row, across the whole table (1.86 tables have no cells
+// that span columns: the first cell's text is neither clipped nor wrapped at that cell).
 void StructureEditor::FieldError(const std::string& path) {
-  if (!HasError(path)) return;
+  if (message_shown_ || !HasError(path)) return;
   // The message without the path prefix (it is the field right above).
   std::string msg = error_;
   if (msg.compare(0, error_path_.size() + 2, error_path_ + ": ") == 0) msg = msg.substr(error_path_.size() + 2);
+  ImGuiTable* table = ImGui::GetCurrentTable();
+  if (table) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::PushClipRect(table->OuterRect.Min, table->OuterRect.Max, false);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + (table->WorkRect.Max.x - ImGui::GetCursorScreenPos().x));
+  } else {
+    ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
+  }
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-  ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
   ImGui::TextWrapped("%s", msg.c_str());
-  ImGui::PopTextWrapPos();
   ImGui::PopStyleColor();
+  ImGui::PopTextWrapPos();
+  message_rect_ = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  message_shown_ = true;
+  if (table) ImGui::PopClipRect();
+}
+
+bool StructureEditor::MessageRect(ImVec2* min, ImVec2* max) const {
+  if (!message_shown_) return false;
+  *min = message_rect_.first;
+  *max = message_rect_.second;
+  return true;
 }
 
 void StructureEditor::StatusBar() {
@@ -368,7 +390,7 @@ bool StructureEditor::Number(const char* label, const std::string& path, io::Jso
     Edited(false);
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
-  FieldError(path);
+  if (!ImGui::GetCurrentTable()) FieldError(path);  // in a table cell: under the row (its caller)
   return changed;
 }
 
@@ -387,7 +409,7 @@ bool StructureEditor::Integer(const char* label, const std::string& path, io::Js
     if (!ImGui::IsItemActive()) Edited(true);  // the +/- buttons: a finished edit
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
-  FieldError(path);
+  if (!ImGui::GetCurrentTable()) FieldError(path);  // in a table cell: under the row (its caller)
   return changed;
 }
 
@@ -426,6 +448,8 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
   project_ = project;
   apply_ = &apply;
   fixed_layout_ = placement.fixed_layout;
+  message_shown_ = false;
+  hint_.clear();
   if (!project || !project->model.IsStructural()) {
     ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam or block_with_hole): edit it in the "
                                   "Project panel's JSON editor."
@@ -621,6 +645,7 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
     }
   }
   dl->AddRect(c.P(0, spec.Ly), c.P(spec.Lx, 0), kEdge, 0.0f, 0, 2.0f);
+  field_rects_["model.block"] = {c.P(0, spec.Ly), c.P(spec.Lx, 0)};  // the block's picture
   if (has_hole) dl->AddRect(c.P(hx0, hy1), c.P(hx1, hy0), kEdge, 0.0f, 0, 2.0f);
   // Rollers on the bottom nodes (figure 6-1's triangles): v = 0, x free.
   const int kr = std::max(1, (g.nx - 1) / 20);
@@ -643,14 +668,39 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
     const int n = g.NearestSolidNode(c.X(m.x), c.Y(m.y));
     if (n >= 0) {
       const Eigen::Vector2d at = g.NodePosition(n);
-      dl->AddCircle(c.P(at.x(), at.y()), 7.0f, kHighlight, 16, 2.0f);
-      ImGui::SetTooltip("node (%d, %d) at x = %.6g m, y = %.6g m\nclick: the %s goes here", n % g.nx, n / g.nx, at.x(),
-                        at.y(), pick_role_ == 0 ? "actuator (force in x)" : "sensor (u)");
-      if (clicked) {
+      auto place = [&](io::Json& model) {
         if (pick_role_ == 0)
-          io::SetBlockActuatorAt(model_, at.x(), at.y());
+          io::SetBlockActuatorAt(model, at.x(), at.y());
         else
-          io::SetBlockSensorAt(model_, at.x(), at.y());
+          io::SetBlockSensorAt(model, at.x(), at.y());
+      };
+      // Whether the project's studies would take the click, asked before it (cached per node).
+      std::string refusal;
+      if (error_.empty() && project_) {
+        io::Json candidate = model_;
+        place(candidate);
+        refusal = candidates_.Refusal(*project_, std::to_string(pick_role_), candidate);
+      }
+      dl->AddCircle(c.P(at.x(), at.y()), 7.0f, refusal.empty() ? kHighlight : kErrorMark, 16, 2.0f);
+      char head[128];
+      std::snprintf(head, sizeof head, "node (%d, %d) at x = %.6g m, y = %.6g m\n", n % g.nx, n / g.nx, at.x(), at.y());
+      const std::string what = pick_role_ == 0 ? "actuator (force in x)" : "sensor (u)";
+      hint_ = head + (refusal.empty() ? "click: the " + what + " goes here"
+                                      : "the " + what + " cannot go here: " + refusal);
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
+      ImGui::TextUnformatted(head);
+      if (refusal.empty()) {
+        ImGui::Text("click: the %s goes here", what.c_str());
+      } else {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("the %s cannot go here: %s", what.c_str(), refusal.c_str());
+        ImGui::PopStyleColor();
+      }
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+      if (clicked) {
+        place(model_);
         Edited(true);
       }
     }
@@ -1014,6 +1064,7 @@ void StructureEditor::BeamEditor() {
       if (ImGui::SmallButton("x")) remove = (int)e;
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("remove the element and its far node %zu", e + 1);
       ImGui::PopID();
+      FieldError(ep);
     }
     ImGui::EndTable();
   }

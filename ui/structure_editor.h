@@ -18,6 +18,7 @@
 #include <map>
 #include <string>
 
+#include "candidate_check.h"
 #include "io/project.h"
 #include "mode_shape_view.h"  // ViewPlacement
 #include "structure/block_with_hole.h"
@@ -56,6 +57,12 @@ class StructureEditor {
   /// the mass's path + ".force"): what scripted UI tests click.
   const DrawingMap& drawing() const { return drawing_; }
   bool FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const;
+  const std::map<std::string, std::pair<ImVec2, ImVec2>>& field_rects() const { return field_rects_; }
+  /// The hover hint of the drawing in the last frame ("" when none), e.g. whether a study
+  /// would refuse the node under the mouse; and where the last frame drew the message of the
+  /// field in error (false when none was drawn).
+  const std::string& hint() const { return hint_; }
+  bool MessageRect(ImVec2* min, ImVec2* max) const;
 
  private:
   // Working copy and validation.
@@ -102,6 +109,11 @@ class StructureEditor {
   int dragging_ = -1;  // mass being dragged
   DrawingMap drawing_;
   std::map<std::string, std::pair<ImVec2, ImVec2>> field_rects_;
+  CandidateCheck candidates_;  // the block's hover hint: would the project take the click?
+  std::string hint_;
+  // The field message of this frame: drawn once (under its row in a table) and where.
+  bool message_shown_ = false;
+  std::pair<ImVec2, ImVec2> message_rect_;
 };
 
 }  // namespace ew::ui

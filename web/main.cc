@@ -125,6 +125,7 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   if (g_app)
     for (const auto& [k, r] : g_app->automation_items()) items[k] = {r.first.x, r.first.y, r.second.x, r.second.y};
   j["items"] = items;
+  j["texts"] = g_app ? g_app->automation_texts() : std::map<std::string, std::string>();
   ew::io::Json jobs = ew::io::Json::array();
   if (g_app)
     for (const auto& [name, progress, stage] : g_app->RunningJobs())
