@@ -43,6 +43,7 @@ const std::string& CandidateCheck::Refusal(const io::Project& project, const std
   const std::string full = key + "\n" + model.dump();
   if (full == key_ && document_ == project.document) return answer_;
   answer_ = WhyRefused(project, model);
+  ++parses_;
   key_ = full;
   document_ = project.document;
   return answer_;

@@ -23,11 +23,14 @@ class CandidateCheck {
   const std::string& Refusal(const io::Project& project, const std::string& key, const io::Json& model);
   /// Forgets the answer (the project or the working copy changed).
   void Clear() { key_.clear(); }
+  /// How many times the project was parsed (what the cache saves; for tests).
+  long parses() const { return parses_; }
 
  private:
   std::string key_;  // candidate key + the model it was asked for
   io::Json document_;  // of the project asked
   std::string answer_;
+  long parses_ = 0;
 };
 
 }  // namespace ew::ui

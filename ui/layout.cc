@@ -67,22 +67,24 @@ std::map<std::string, Tile> TileWindows(ImVec2 origin, ImVec2 size, float title_
 }
 
 void Layout::BeginFrame(ImVec2 origin, ImVec2 size, float scale, const std::vector<TiledWindow>& windows, bool always) {
-  const bool resized = std::fabs(size.x - area_.x) > 0.5f || std::fabs(size.y - area_.y) > 0.5f;
-  area_ = size;
-  std::map<Slot, std::string> signature;
+  std::map<std::string, Tile> tiles = TileWindows(origin, size, ImGui::GetFrameHeight(), scale, windows);
+  // A slot is tiled again when a tile of one of its windows differs from the last frame's: a
+  // window opened, closed or collapsed in it, or a neighbouring column or the log changed its
+  // size, or the work area did.
+  retile_.clear();
   slot_of_.clear();
   for (const TiledWindow& w : windows) {
-    signature[w.slot] += w.title + (w.collapsed ? "-\n" : "+\n");
     slot_of_[w.title] = w.slot;
+    auto before = tiles_.find(w.title);
+    auto now = tiles.find(w.title);
+    const bool moved = now != tiles.end() && (before == tiles_.end() || before->second.pos.x != now->second.pos.x ||
+                                              before->second.pos.y != now->second.pos.y ||
+                                              before->second.size.x != now->second.size.x ||
+                                              before->second.size.y != now->second.size.y);
+    retile_[w.slot] = retile_[w.slot] || always || reset_ || moved;
   }
-  // The bottom slot's height is every other slot's business too.
-  const bool bottom_changed = signature[Slot::kBottom] != signature_[Slot::kBottom];
-  retile_.clear();
-  for (Slot s : {Slot::kLeft, Slot::kCentre, Slot::kRight, Slot::kBottom})
-    retile_[s] = always || reset_ || resized || bottom_changed || signature[s] != signature_[s];
-  signature_ = std::move(signature);
   reset_ = false;
-  tiles_ = TileWindows(origin, size, ImGui::GetFrameHeight(), scale, windows);
+  tiles_ = std::move(tiles);
 }
 
 bool Layout::TileOf(const std::string& title, Tile* tile, ImGuiCond* cond) const {

@@ -5,10 +5,10 @@
 // stacked top to bottom with equal heights; a collapsed window keeps its title bar and gives
 // the rest to the others (a collapsed log gives its height to every slot above it).
 //
-// A slot is tiled again when the set of its open windows or their collapsed states change (so a
-// window opens into its tile and its neighbours make room), every slot when the work area
-// changes size or after Reset (View > Reset layout); in between, windows can be moved and
-// resized freely. Windows of the floating slot (About, dialogs) are never placed.
+// A slot is tiled again when the tile of one of its windows changes: a window opened, closed or
+// collapsed in it (so a window opens into its tile and its neighbours make room), a neighbouring
+// column or the log changed size, or the work area did; every slot after Reset (View > Reset
+// layout). In between, windows can be moved and resized freely. Windows of the floating slot (About, dialogs) are never placed.
 #pragma once
 
 #include <imgui.h>
@@ -65,11 +65,9 @@ class Layout {
   void Reset() { reset_ = true; }
 
  private:
-  std::map<std::string, Tile> tiles_;
-  std::map<Slot, std::string> signature_;  // the open windows of a slot and their collapsed states
-  std::map<Slot, bool> retile_;            // this frame
+  std::map<std::string, Tile> tiles_;  // of this frame (before BeginFrame: of the last one)
+  std::map<Slot, bool> retile_;         // this frame
   std::map<std::string, Slot> slot_of_;
-  ImVec2 area_{-1, -1};
   bool reset_ = true;
   std::string raise_;
 };

@@ -5,8 +5,6 @@
 // would refuse the node under the mouse, with the message the click then gets.
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include "candidate_check.h"
 #include "io/project.h"
 #include "layout.h"
@@ -57,30 +55,39 @@ TEST(Layout, TilesFillTheWorkAreaWithoutOverlapAndFollowItsSize) {
   EXPECT_EQ(t.at("Structure editor").size.y, 781.0f - 19.0f);
 }
 
-// The editor and the mode shapes on five_dof.json, opened as a user does (interactive layout):
-// every open window lies inside the screen and no two overlap.
+// The editor and then the mode shapes opened on five_dof.json one after the other, as a user does
+// (interactive layout): after each, every open window lies inside the screen and no two overlap
+// (opening the editor on the right makes the Bode plot in the middle narrower).
+void ExpectNoOverlap(const std::map<std::string, Rect>& windows, int width, int height, const char* when) {
+  for (const auto& [a, ra] : windows) {
+    EXPECT_GE(ra.first.x, 0.0f) << a << when;
+    EXPECT_GE(ra.first.y, 0.0f) << a << when;
+    EXPECT_LE(ra.second.x, (float)width) << a << when;
+    EXPECT_LE(ra.second.y, (float)height) << a << when;
+    EXPECT_GT(ra.second.x - ra.first.x, 200.0f) << a << when;  // not collapsed to a sliver
+    EXPECT_GT(ra.second.y - ra.first.y, 100.0f) << a << when;
+    for (const auto& [b, rb] : windows)
+      if (a != b) EXPECT_FALSE(Overlap(ra, rb)) << a << " / " << b << " at " << width << "x" << height << when;
+  }
+}
+
 void ExpectTiled(int width, int height) {
-  std::map<std::string, Rect> windows;
-  headless::DriveWorkbench(kAssets + "/examples/five_dof.json", width, height, kAssets,
-                           {{"Structure editor", true}, {"Mode shapes", true}}, 6,
+  std::map<std::string, Rect> editor_only, both;
+  headless::DriveWorkbench(kAssets + "/examples/five_dof.json", width, height, kAssets, {}, 8,
                            [&](int f, ui::App& app, ImGuiIO&) {
-                             if (f != 5) return;
-                             for (const auto& [k, r] : app.automation_items())
-                               if (k.rfind("Window>", 0) == 0) windows[k.substr(7)] = r;
+                             auto& out = f == 4 ? editor_only : both;
+                             if (f == 4 || f == 7)
+                               for (const auto& [k, r] : app.automation_items())
+                                 if (k.rfind("Window>", 0) == 0) out[k.substr(7)] = r;
+                             if (f == 2) app.ShowWindow("Structure editor", true);
+                             if (f == 5) app.ShowWindow("Mode shapes", true);
                            },
                            false);
-  ASSERT_TRUE(windows.count("Structure editor") && windows.count("Mode shapes") && windows.count("Bode plot"))
+  ASSERT_TRUE(editor_only.count("Structure editor") && editor_only.count("Bode plot")) << width << "x" << height;
+  ASSERT_TRUE(both.count("Structure editor") && both.count("Mode shapes") && both.count("Bode plot"))
       << width << "x" << height;
-  for (const auto& [a, ra] : windows) {
-    EXPECT_GE(ra.first.x, 0.0f) << a;
-    EXPECT_GE(ra.first.y, 0.0f) << a;
-    EXPECT_LE(ra.second.x, (float)width) << a;
-    EXPECT_LE(ra.second.y, (float)height) << a;
-    EXPECT_GT(ra.second.x - ra.first.x, 200.0f) << a;  // not collapsed to a sliver
-    EXPECT_GT(ra.second.y - ra.first.y, 100.0f) << a;
-    for (const auto& [b, rb] : windows)
-      if (a != b) EXPECT_FALSE(Overlap(ra, rb)) << a << " / " << b << " at " << width << "x" << height;
-  }
+  ExpectNoOverlap(editor_only, width, height, " (the editor opened)");
+  ExpectNoOverlap(both, width, height, " (then the mode shapes)");
 }
 
 TEST(Layout, EditorAndModeShapesOpenSideBySideFullyVisible) {
@@ -179,15 +186,11 @@ TEST(StructureEditorMessages, ACandidateIsCheckedOnceNotEveryFrame) {
   model["block"]["sensor"] = "node";
   model["block"]["sensor_at"] = {0.3, 0.29025};
   ui::CandidateCheck check;
-  auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(check.Refusal(p, "sensor", model), "");
-  const double first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < 100; ++k) check.Refusal(p, "sensor", model);
-  const double cached = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 100;
-  EXPECT_LT(cached, first / 5) << "first " << first << " s, cached " << cached << " s";
+  for (int frame = 0; frame < 100; ++frame) EXPECT_EQ(check.Refusal(p, "sensor", model), "");
+  EXPECT_EQ(check.parses(), 1);  // the mouse resting on a node for 100 frames parses once
   model["block"]["sensor_at"] = {0.3, 0.201};
   EXPECT_EQ(check.Refusal(p, "sensor", model).rfind("study \"pdss_frequency\" (pdss) refuses it: studies[2].", 0), 0u);
+  EXPECT_EQ(check.parses(), 2);  // another node: asked again
 }
 
 }  // namespace
