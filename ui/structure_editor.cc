@@ -318,28 +318,40 @@ bool StructureEditor::HasError(const std::string& path) const {
 
 // The message of the field in error, once per frame: full width under the field, or in a table
 // in a row of its own under the current row, across the whole table (1.86 tables have no cells
-// that span columns: the first cell's text is neither clipped nor wrapped at that cell).
+// that span columns: the row's height is reserved here and the text drawn by EndTable, outside
+// the table's per-column clipping).
 void StructureEditor::FieldError(const std::string& path) {
   if (message_shown_ || !HasError(path)) return;
   // The message without the path prefix (it is the field right above).
   std::string msg = error_;
   if (msg.compare(0, error_path_.size() + 2, error_path_ + ": ") == 0) msg = msg.substr(error_path_.size() + 2);
-  ImGuiTable* table = ImGui::GetCurrentTable();
-  if (table) {
+  message_shown_ = true;
+  if (ImGuiTable* table = ImGui::GetCurrentTable()) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
-    ImGui::PushClipRect(table->OuterRect.Min, table->OuterRect.Max, false);
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + (table->WorkRect.Max.x - ImGui::GetCursorScreenPos().x));
-  } else {
-    ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float wrap = std::max(1.0f, table->WorkRect.Max.x - at.x);
+    const ImVec2 size = ImGui::CalcTextSize(msg.c_str(), nullptr, false, wrap);
+    ImGui::Dummy(ImVec2(1.0f, size.y));  // the row's height, no column width
+    row_message_ = {msg, at, wrap};
+    message_rect_ = {at, ImVec2(at.x + size.x, at.y + size.y)};
+    return;
   }
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+  ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
   ImGui::TextWrapped("%s", msg.c_str());
-  ImGui::PopStyleColor();
   ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
   message_rect_ = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
-  message_shown_ = true;
-  if (table) ImGui::PopClipRect();
+}
+
+void StructureEditor::EndTable() {
+  ImGui::EndTable();
+  if (row_message_.text.empty()) return;
+  ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), row_message_.at,
+                                      ImGui::GetColorU32(kErrorColor), row_message_.text.c_str(), nullptr,
+                                      row_message_.wrap);
+  row_message_ = {};
 }
 
 bool StructureEditor::MessageRect(ImVec2* min, ImVec2* max) const {
@@ -760,7 +772,7 @@ void StructureEditor::LumpedLinks(const char* kind, const char* value_key, const
       ImGui::PopID();
       for (const char* f : {"i", "j", value_key}) FieldError(lp + "." + f);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   if (remove >= 0) {
     io::RemoveLumpedLink(model_, kind, remove);
@@ -830,7 +842,7 @@ void StructureEditor::LumpedEditor() {
       ImGui::PopID();
       FieldError(mp);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   if (remove >= 0) {
     io::RemoveLumpedMass(model_, remove);
@@ -1066,7 +1078,7 @@ void StructureEditor::BeamEditor() {
       ImGui::PopID();
       FieldError(ep);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   FieldError(p + ".elements");
   if (remove >= 0) {
@@ -1186,7 +1198,7 @@ void StructureEditor::BeamEditor() {
       if (mk >= 0) FieldError(Index(p + ".masses", mk));
       if (sk >= 0) FieldError(Index(p + ".springs", sk));
     }
-    ImGui::EndTable();
+    EndTable();
   }
   FieldError(p + ".supports");
   FieldError("model.modal.actuators");

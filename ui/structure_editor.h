@@ -73,6 +73,7 @@ class StructureEditor {
   void StatusBar();
   bool HasError(const std::string& path) const;
   void FieldError(const std::string& path);
+  void EndTable();  // ImGui::EndTable, then the row message FieldError left for it
 
   // Widgets bound to the working copy; each validates on change and applies when finished.
   bool Number(const char* label, const std::string& path, io::Json& obj, const char* key, double fallback,
@@ -114,6 +115,11 @@ class StructureEditor {
   // The field message of this frame: drawn once (under its row in a table) and where.
   bool message_shown_ = false;
   std::pair<ImVec2, ImVec2> message_rect_;
+  struct RowMessage {
+    std::string text;
+    ImVec2 at;
+    float wrap = 0;
+  } row_message_;
 };
 
 }  // namespace ew::ui

@@ -128,7 +128,8 @@ TEST(StructureEditorMessages, AMassErrorIsDrawnUnderItsRowAcrossTheTable) {
   Rect msg{}, field0{}, field1{};
   bool shown = false;
   std::string error;
-  headless::DriveWorkbench(kAssets + "/examples/five_dof.json", 1280, 800, kAssets, {{"Structure editor", true}}, 10,
+  const headless::Image img = headless::DriveWorkbench(
+      kAssets + "/examples/five_dof.json", 1280, 800, kAssets, {{"Structure editor", true}}, 10,
                            [&](int f, ui::App& app, ImGuiIO& io) {
                              io.MouseDown[0] = f == 4;
                              if (f == 3) io.MousePos = FieldPoint(app, "model.network.masses[0].mass", 3);
@@ -150,6 +151,14 @@ TEST(StructureEditorMessages, AMassErrorIsDrawnUnderItsRowAcrossTheTable) {
   EXPECT_LT(msg.first.x, field0.first.x - 50);
   EXPECT_GT(msg.second.x - msg.first.x, 200.0f);
   EXPECT_LT(msg.second.y - msg.first.y, 2 * 15.0f);
+  // And it is drawn there: red text (the message colour 204, 26, 26) in that rectangle.
+  long red = 0;
+  for (int y = (int)msg.first.y; y < (int)msg.second.y; ++y)
+    for (int x = (int)msg.first.x; x < (int)msg.second.x; ++x) {
+      const unsigned char* p = &img.rgba[4 * ((size_t)y * img.width + x)];
+      red += p[0] > 150 && p[1] < 100 && p[2] < 100;
+    }
+  EXPECT_GT(red, 100) << "red pixels in the message rectangle";
 }
 
 TEST(StructureEditorMessages, TheBlockHintSaysWhichStudyRefusesTheNodeAndWhy) {
