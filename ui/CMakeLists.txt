@@ -4,8 +4,9 @@ set(EW_IMGUI_BACKENDS ${IMGUI_SRC}/backends)
 # Views of study types live in views/, one file each, and register themselves
 # (views/study_view.h): the folder is globbed and the archive linked whole, as the engine's.
 file(GLOB EW_UI_VIEWS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/views/*.cc)
-add_library(ew_ui_lib STATIC app.cc app_habits.cc edit_history.cc figure_export.cc figure_view.cc help_window.cc
-            job.cc mode_shape_view.cc recent_projects.cc structure_editor.cc plot/plot.cc plot/plot_readout.cc
+add_library(ew_ui_lib STATIC app.cc app_habits.cc candidate_check.cc edit_history.cc figure_export.cc figure_view.cc
+            help_window.cc job.cc layout.cc mode_shape_view.cc recent_projects.cc structure_editor.cc plot/plot.cc
+            plot/plot_readout.cc
             platform_common.cc ${EW_UI_VIEWS}
             $<IF:$<BOOL:${EIGENWORK_WASM}>,platform_web.cc,platform_native.cc>)
 # Browser input and the tests' view of the UI state (issue 14).

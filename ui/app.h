@@ -17,6 +17,7 @@
 #include "edit_history.h"
 #include "figure_view.h"
 #include "job.h"
+#include "layout.h"
 #include "mode_shape_view.h"
 #include "recent_projects.h"
 #include "structure_editor.h"
@@ -96,6 +97,8 @@ class App {
   /// Screen rectangles (framebuffer pixels) of named menu entries from the last frame, and the
   /// titles of the open windows: what browser tests use to click through the UI.
   const std::map<std::string, std::pair<ImVec2, ImVec2>>& automation_items() const { return automation_; }
+  /// Texts the last frame showed only while hovering (e.g. "Structure editor>hint").
+  const std::map<std::string, std::string>& automation_texts() const { return automation_texts_; }
   std::vector<std::string> OpenWindows() const;
   /// Running studies (name, progress in [0, 1], stage) for the page and the browser tests.
   std::vector<std::tuple<std::string, double, std::string>> RunningJobs() const;
@@ -144,8 +147,18 @@ class App {
   void SolverPanel();
   struct ViewSlot;
   void StudyPanelWindow(ViewSlot& slot);
+  // The window table: title, open flag and layout slot of every window (the View menu's order).
+  template <class Flag>
+  struct WindowEntry {
+    std::string title;
+    Flag shown;
+    Slot slot;
+  };
   template <class Self>
   static auto WindowsOf(Self& app);
+  bool Drawn(const bool* shown) const;  // open and drawn this frame
+  std::vector<TiledWindow> TiledWindows() const;
+  ViewPlacement Placement(const std::string& title);
   void FileDialog();
   void StartStudy(const std::string& name);
   void StartSpec(const StudySpec& spec);
@@ -172,6 +185,7 @@ class App {
   void NoteRecent(const std::string& text);   // the open project's File > Recent entry
   void RunFigureExport();                     // in AfterRender (GL context current)
   std::map<std::string, std::pair<ImVec2, ImVec2>> automation_;
+  std::map<std::string, std::string> automation_texts_;
 
   Options options_;
   bool fonts_dirty_ = true;
@@ -215,6 +229,8 @@ class App {
   std::string select_figure_;  // a figure tab the Study results window selects once
   StructureEditor structure_editor_;  // ui/structure_editor.h
   bool show_structure_ = false;
+  bool structure_was_open_ = false;  // in the last frame: a close applies its pending edit
+  Layout layout_;                    // ui/layout.h
   // native file dialog
   enum class DialogMode { kNone, kOpen, kSaveAs, kExport } dialog_ = DialogMode::kNone;
   std::string dialog_dir_, dialog_file_;

@@ -29,6 +29,7 @@ constexpr ImU32 kActuator = IM_COL32(214, 39, 40, 255);  // figure 6-1: red dot
 constexpr ImU32 kSensor = IM_COL32(44, 160, 44, 255);    // figure 6-1: green dot
 constexpr ImU32 kSpring = IM_COL32(60, 60, 60, 255);
 constexpr ImU32 kHighlight = IM_COL32(255, 127, 14, 255);
+constexpr ImU32 kErrorMark = IM_COL32(204, 26, 26, 255);  // a node the project would refuse
 
 // A heading over a group of fields (ImGui 1.86 has no SeparatorText).
 void Section(const char* title) {
@@ -203,6 +204,20 @@ struct CanvasArea {
   ImDrawList* dl = nullptr;
 };
 
+// The form beside the drawing when the window is wide enough for both, else above it (a tile of
+// the workbench's right column is narrow): the form gets 60 % of the height, the drawing the rest.
+struct FormSplit {
+  bool stacked = false;
+  ImVec2 form;  // the size of the form's child window
+};
+
+FormSplit SplitForm(float form_w) {
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float min_drawing_w = 260.0f * std::max(1.0f, ImGui::GetFontSize() / 15.0f);
+  if (avail.x >= form_w + min_drawing_w) return {false, ImVec2(form_w, 0)};
+  return {true, ImVec2(0, std::floor(avail.y * 0.6f))};
+}
+
 CanvasArea BeginCanvasArea(const char* id) {
   CanvasArea c;
   c.a = ImGui::GetCursorScreenPos();
@@ -279,6 +294,16 @@ void StructureEditor::ApplyNow() {
   }
 }
 
+void StructureEditor::ApplyPending(const io::Project* project, const ApplyFn& apply) {
+  if (!project || !have_model_ || !auto_apply_ || !pending_ || !error_.empty()) return;
+  // Only onto the model the edits started from (not onto a project opened since).
+  if (!project->document.contains("model") || project->document["model"] != synced_) return;
+  project_ = project;
+  apply_ = &apply;
+  ApplyNow();
+  apply_ = nullptr;
+}
+
 bool StructureEditor::FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const {
   auto it = field_rects_.find(path);
   if (it == field_rects_.end()) return false;
@@ -292,16 +317,49 @@ bool StructureEditor::HasError(const std::string& path) const {
   return error_path_.size() == path.size() || error_path_[path.size()] == '.' || error_path_[path.size()] == '[';
 }
 
+// The message of the field in error, once per frame: full width under the field, or in a table
+// in a row of its own under the current row, across the whole table (1.86 tables have no cells
+// that span columns: the row's height is reserved here and the text drawn by EndTable, outside
+// the table's per-column clipping).
 void StructureEditor::FieldError(const std::string& path) {
-  if (!HasError(path)) return;
+  if (message_shown_ || !HasError(path)) return;
   // The message without the path prefix (it is the field right above).
   std::string msg = error_;
   if (msg.compare(0, error_path_.size() + 2, error_path_ + ": ") == 0) msg = msg.substr(error_path_.size() + 2);
+  message_shown_ = true;
+  if (ImGuiTable* table = ImGui::GetCurrentTable()) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float wrap = std::max(1.0f, table->WorkRect.Max.x - at.x);
+    const ImVec2 size = ImGui::CalcTextSize(msg.c_str(), nullptr, false, wrap);
+    ImGui::Dummy(ImVec2(1.0f, size.y));  // the row's height, no column width
+    row_message_ = {msg, at, wrap};
+    message_rect_ = {at, ImVec2(at.x + size.x, at.y + size.y)};
+    return;
+  }
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
   ImGui::PushTextWrapPos(0.0f);  // at the edge of the form
   ImGui::TextWrapped("%s", msg.c_str());
   ImGui::PopTextWrapPos();
   ImGui::PopStyleColor();
+  message_rect_ = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+}
+
+void StructureEditor::EndTable() {
+  ImGui::EndTable();
+  if (row_message_.text.empty()) return;
+  ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), row_message_.at,
+                                      ImGui::GetColorU32(kErrorColor), row_message_.text.c_str(), nullptr,
+                                      row_message_.wrap);
+  row_message_ = {};
+}
+
+bool StructureEditor::MessageRect(ImVec2* min, ImVec2* max) const {
+  if (!message_shown_) return false;
+  *min = message_rect_.first;
+  *max = message_rect_.second;
+  return true;
 }
 
 void StructureEditor::StatusBar() {
@@ -345,7 +403,7 @@ bool StructureEditor::Number(const char* label, const std::string& path, io::Jso
     Edited(false);
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
-  FieldError(path);
+  if (!ImGui::GetCurrentTable()) FieldError(path);  // in a table cell: under the row (its caller)
   return changed;
 }
 
@@ -364,7 +422,7 @@ bool StructureEditor::Integer(const char* label, const std::string& path, io::Js
     if (!ImGui::IsItemActive()) Edited(true);  // the +/- buttons: a finished edit
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
-  FieldError(path);
+  if (!ImGui::GetCurrentTable()) FieldError(path);  // in a table cell: under the row (its caller)
   return changed;
 }
 
@@ -403,6 +461,8 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
   project_ = project;
   apply_ = &apply;
   fixed_layout_ = placement.fixed_layout;
+  message_shown_ = false;
+  hint_.clear();
   if (!project || !project->model.IsStructural()) {
     ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam or block_with_hole): edit it in the "
                                   "Project panel's JSON editor."
@@ -440,7 +500,8 @@ void StructureEditor::BlockEditor() {
   const structure::BlockWithHoleSpec d;  // Table 6-1 defaults
 
   const float form_w = 330.0f * std::max(1.0f, ImGui::GetFontSize() / 15.0f);
-  ImGui::BeginChild("##block_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##block_form", split.form, false);
   Section("Geometry");
   Number("Lx [m]", p + ".Lx", b, "Lx", d.Lx);
   Number("Ly [m]", p + ".Ly", b, "Ly", d.Ly);
@@ -550,7 +611,7 @@ void StructureEditor::BlockEditor() {
     ImGui::Text("mass %.6g kg, about %ld dofs", mass, 2L * g.nx * g.ny);
   }
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##block_preview", ImVec2(0, 0), true);
   if (have_block_)
     BlockPreview(last_block_, ImGui::GetContentRegionAvail());
@@ -597,6 +658,7 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
     }
   }
   dl->AddRect(c.P(0, spec.Ly), c.P(spec.Lx, 0), kEdge, 0.0f, 0, 2.0f);
+  field_rects_["model.block"] = {c.P(0, spec.Ly), c.P(spec.Lx, 0)};  // the block's picture
   if (has_hole) dl->AddRect(c.P(hx0, hy1), c.P(hx1, hy0), kEdge, 0.0f, 0, 2.0f);
   // Rollers on the bottom nodes (figure 6-1's triangles): v = 0, x free.
   const int kr = std::max(1, (g.nx - 1) / 20);
@@ -619,14 +681,39 @@ void StructureEditor::BlockPreview(const structure::BlockWithHoleSpec& spec, ImV
     const int n = g.NearestSolidNode(c.X(m.x), c.Y(m.y));
     if (n >= 0) {
       const Eigen::Vector2d at = g.NodePosition(n);
-      dl->AddCircle(c.P(at.x(), at.y()), 7.0f, kHighlight, 16, 2.0f);
-      ImGui::SetTooltip("node (%d, %d) at x = %.6g m, y = %.6g m\nclick: the %s goes here", n % g.nx, n / g.nx, at.x(),
-                        at.y(), pick_role_ == 0 ? "actuator (force in x)" : "sensor (u)");
-      if (clicked) {
+      auto place = [&](io::Json& model) {
         if (pick_role_ == 0)
-          io::SetBlockActuatorAt(model_, at.x(), at.y());
+          io::SetBlockActuatorAt(model, at.x(), at.y());
         else
-          io::SetBlockSensorAt(model_, at.x(), at.y());
+          io::SetBlockSensorAt(model, at.x(), at.y());
+      };
+      // Whether the project's studies would take the click, asked before it (cached per node).
+      std::string refusal;
+      if (error_.empty() && project_) {
+        io::Json candidate = model_;
+        place(candidate);
+        refusal = candidates_.Refusal(*project_, std::to_string(pick_role_), candidate);
+      }
+      dl->AddCircle(c.P(at.x(), at.y()), 7.0f, refusal.empty() ? kHighlight : kErrorMark, 16, 2.0f);
+      char head[128];
+      std::snprintf(head, sizeof head, "node (%d, %d) at x = %.6g m, y = %.6g m\n", n % g.nx, n / g.nx, at.x(), at.y());
+      const std::string what = pick_role_ == 0 ? "actuator (force in x)" : "sensor (u)";
+      hint_ = head + (refusal.empty() ? "click: the " + what + " goes here"
+                                      : "the " + what + " cannot go here: " + refusal);
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
+      ImGui::TextUnformatted(head);
+      if (refusal.empty()) {
+        ImGui::Text("click: the %s goes here", what.c_str());
+      } else {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+        ImGui::TextWrapped("the %s cannot go here: %s", what.c_str(), refusal.c_str());
+        ImGui::PopStyleColor();
+      }
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+      if (clicked) {
+        place(model_);
         Edited(true);
       }
     }
@@ -686,7 +773,7 @@ void StructureEditor::LumpedLinks(const char* kind, const char* value_key, const
       ImGui::PopID();
       for (const char* f : {"i", "j", value_key}) FieldError(lp + "." + f);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   if (remove >= 0) {
     io::RemoveLumpedLink(model_, kind, remove);
@@ -707,7 +794,8 @@ void StructureEditor::LumpedEditor() {
   io::Json& masses = net["masses"];
   const std::string p = "model.network";
   const float form_w = std::max(380.0f, ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::BeginChild("##lumped_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##lumped_form", split.form, false);
 
   // Which masses carry a force / a sensor (model.modal.actuators / sensors are mass indices).
   auto has_channel = [&](const char* list, int i) {
@@ -755,7 +843,7 @@ void StructureEditor::LumpedEditor() {
       ImGui::PopID();
       FieldError(mp);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   if (remove >= 0) {
     io::RemoveLumpedMass(model_, remove);
@@ -829,7 +917,7 @@ void StructureEditor::LumpedEditor() {
   }
   ModalSection();
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##lumped_drawing", ImVec2(0, 0), true);
   LumpedDrawing(ImGui::GetContentRegionAvail());
   ImGui::EndChild();
@@ -964,7 +1052,8 @@ void StructureEditor::BeamEditor() {
   io::Json& els = beam["elements"];
   const std::string p = "model.beam";
   const float form_w = std::max(420.0f, ImGui::GetContentRegionAvail().x * 0.55f);
-  ImGui::BeginChild("##beam_form", ImVec2(form_w, 0), false);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##beam_form", split.form, false);
   Section("Elements (node e to node e+1)");
   int remove = -1;
   if (ImGui::BeginTable("##elements", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
@@ -988,8 +1077,9 @@ void StructureEditor::BeamEditor() {
       if (ImGui::SmallButton("x")) remove = (int)e;
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("remove the element and its far node %zu", e + 1);
       ImGui::PopID();
+      FieldError(ep);
     }
-    ImGui::EndTable();
+    EndTable();
   }
   FieldError(p + ".elements");
   if (remove >= 0) {
@@ -1109,7 +1199,7 @@ void StructureEditor::BeamEditor() {
       if (mk >= 0) FieldError(Index(p + ".masses", mk));
       if (sk >= 0) FieldError(Index(p + ".springs", sk));
     }
-    ImGui::EndTable();
+    EndTable();
   }
   FieldError(p + ".supports");
   FieldError("model.modal.actuators");
@@ -1118,7 +1208,7 @@ void StructureEditor::BeamEditor() {
   FieldError("model.output_names");
   ModalSection();
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (!split.stacked) ImGui::SameLine();
   ImGui::BeginChild("##beam_drawing", ImVec2(0, 0), true);
   BeamDrawing(ImGui::GetContentRegionAvail());
   ImGui::EndChild();

@@ -18,6 +18,7 @@
 #include <map>
 #include <string>
 
+#include "candidate_check.h"
 #include "io/project.h"
 #include "mode_shape_view.h"  // ViewPlacement
 #include "structure/block_with_hole.h"
@@ -41,6 +42,9 @@ class StructureEditor {
   using ApplyFn = std::function<std::string(const std::string& project_text)>;
 
   void Draw(const io::Project* project, bool* open, const ViewPlacement& placement, const ApplyFn& apply);
+  /// The window was closed: a valid edit not applied yet is applied now (when auto-apply is on,
+  /// as leaving its field would have; with it off the edit stays in the form for Apply).
+  void ApplyPending(const io::Project* project, const ApplyFn& apply);
 
   /// The working copy and its validation (for tests and the headless screenshot).
   const io::Json& model() const { return model_; }
@@ -53,6 +57,12 @@ class StructureEditor {
   /// the mass's path + ".force"): what scripted UI tests click.
   const DrawingMap& drawing() const { return drawing_; }
   bool FieldRect(const std::string& path, ImVec2* min, ImVec2* max) const;
+  const std::map<std::string, std::pair<ImVec2, ImVec2>>& field_rects() const { return field_rects_; }
+  /// The hover hint of the drawing in the last frame ("" when none), e.g. whether a study
+  /// would refuse the node under the mouse; and where the last frame drew the message of the
+  /// field in error (false when none was drawn).
+  const std::string& hint() const { return hint_; }
+  bool MessageRect(ImVec2* min, ImVec2* max) const;
 
  private:
   // Working copy and validation.
@@ -63,6 +73,7 @@ class StructureEditor {
   void StatusBar();
   bool HasError(const std::string& path) const;
   void FieldError(const std::string& path);
+  void EndTable();  // ImGui::EndTable, then the row message FieldError left for it
 
   // Widgets bound to the working copy; each validates on change and applies when finished.
   bool Number(const char* label, const std::string& path, io::Json& obj, const char* key, double fallback,
@@ -99,6 +110,16 @@ class StructureEditor {
   int dragging_ = -1;  // mass being dragged
   DrawingMap drawing_;
   std::map<std::string, std::pair<ImVec2, ImVec2>> field_rects_;
+  CandidateCheck candidates_;  // the block's hover hint: would the project take the click?
+  std::string hint_;
+  // The field message of this frame: drawn once (under its row in a table) and where.
+  bool message_shown_ = false;
+  std::pair<ImVec2, ImVec2> message_rect_;
+  struct RowMessage {
+    std::string text;
+    ImVec2 at;
+    float wrap = 0;
+  } row_message_;
 };
 
 }  // namespace ew::ui

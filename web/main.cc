@@ -150,12 +150,7 @@ EMSCRIPTEN_KEEPALIVE const char* ew_status() {
   // (the Bode window's peak line, the text of the last "Copy as text").
   j["hover"] = ew::plot::HoverText();
   j["readouts"] = ew::ui::Readouts();
-  ew::io::Json plots = ew::io::Json::array();  // where the last frame's plots landed
-  for (const auto& p : ew::plot::FramePlots())
-    plots.push_back({{"area", {p.area_min.x, p.area_min.y, p.area_max.x, p.area_max.y}},
-                     {"x", {p.x_min, p.x_max}}, {"y", {p.y_min, p.y_max}},
-                     {"xlog", p.x_scale == ew::plot::Scale::kLog10}, {"ylog", p.y_scale == ew::plot::Scale::kLog10}});
-  j["plots"] = plots;
+  j["texts"] = g_app ? g_app->automation_texts() : std::map<std::string, std::string>();
   ew::io::Json jobs = ew::io::Json::array();
   if (g_app)
     for (const auto& [name, progress, stage] : g_app->RunningJobs())

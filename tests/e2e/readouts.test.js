@@ -46,7 +46,7 @@ test('Bode read-outs of a plant with a rigid-body mode', async () => {
     st = await waitFor(page, (s) => !s.windows.includes('Study results'), 'the results window to close', 10000);
   }
   // The phase panel: a log-frequency plot whose range reaches below -300 deg.
-  const phase = st.plots.find((p) => p.xlog && !p.ylog && p.y[0] < -300 && p.y[1] > -200);
+  const phase = st.plots.find((p) => p.x_log && !p.y_log && p.y[0] < -300 && p.y[1] > -200);
   assert.ok(phase, JSON.stringify(st.plots));
   const [x0, y0, x1, y1] = phase.area;
   const py = y0 + (phase.y[1] - -180) / (phase.y[1] - phase.y[0]) * (y1 - y0);
