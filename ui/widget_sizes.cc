@@ -24,4 +24,19 @@ float ComboWidth(const char* const* items, int count) {
   return FrameAround(w);
 }
 
+float WithLabel(float item_width, const char* label) {
+  const float text = ImGui::CalcTextSize(label, nullptr, true).x;
+  return text > 0 ? item_width + ImGui::GetStyle().ItemInnerSpacing.x + text : item_width;
+}
+
+float ButtonWidth(const char* text) {
+  return ImGui::CalcTextSize(text, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+void SameLineIfFits(float width) {
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const float x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+  if (x + width <= right) ImGui::SameLine();
+}
+
 }  // namespace ew::ui

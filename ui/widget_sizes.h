@@ -12,4 +12,14 @@ namespace ew::ui {
 float ComboWidth(const std::vector<std::string>& items);
 float ComboWidth(const char* const* items, int count);
 
+/// The width of a widget `item_width` wide followed by its label (ImGui draws labels to the right).
+float WithLabel(float item_width, const char* label);
+/// The width of a button (or small button: ImGui 1.86 only drops its vertical padding) showing `text`.
+float ButtonWidth(const char* text);
+
+/// Continues the current line if the next widget, `width` wide, still fits in the window's content
+/// region; otherwise leaves the cursor on a new line. Toolbars wrap instead of drawing over each
+/// other in a narrow tile.
+void SameLineIfFits(float width);
+
 }  // namespace ew::ui

@@ -595,8 +595,19 @@ void EndPlot() {
     }
   }
   if (show_title) {
+    // Centred over the data area; a title wider than the plot's frame is cut with an ellipsis
+    // (small multiples, e.g. mode shapes in a narrow tile, must not write over each other).
     ImVec2 ts = ImGui::CalcTextSize(g.title.c_str());
-    dl->AddText(ImVec2(area.GetCenter().x - ts.x * 0.5f, g.frame.Min.y + font * 0.2f), col_text, g.title.c_str());
+    const float y = g.frame.Min.y + font * 0.2f;
+    if (ts.x <= g.frame.GetWidth()) {
+      const float x = std::clamp(area.GetCenter().x - ts.x * 0.5f, g.frame.Min.x, g.frame.Max.x - ts.x);
+      dl->AddText(ImVec2(x, y), col_text, g.title.c_str());
+    } else {
+      dl->PushClipRect(g.frame.Min, g.frame.Max, true);
+      ImGui::RenderTextEllipsis(dl, ImVec2(g.frame.Min.x, y), ImVec2(g.frame.Max.x, y + ts.y), g.frame.Max.x,
+                                g.frame.Max.x, g.title.c_str(), nullptr, &ts);
+      dl->PopClipRect();
+    }
   }
   if (!ax.label.empty()) {
     ImVec2 ts = ImGui::CalcTextSize(ax.label.c_str());

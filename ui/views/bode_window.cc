@@ -1,5 +1,6 @@
 #include "views/bode_window.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,14 +15,16 @@ namespace {
 const char kJob[] = "__bode_view";  // the hidden job's name (never shown)
 const char kStudyType[] = "bode";
 
+// `after_previous`: on the line of the previous widget if it fits there.
 bool ChannelCombo(const char* label, int* index, long count, const std::vector<std::string>& names,
-                  const char* prefix) {
+                  const char* prefix, bool after_previous) {
   bool changed = false;
   auto name = [&](int i) {
     return i < (long)names.size() ? names[i] : prefix + std::to_string(i + 1);
   };
   std::vector<std::string> all;
   for (int i = 0; i < count; ++i) all.push_back(name(i));
+  if (after_previous) SameLineIfFits(WithLabel(ComboWidth(all), label));
   ImGui::SetNextItemWidth(ComboWidth(all));
   if (ImGui::BeginCombo(label, name(*index).c_str())) {
     for (int i = 0; i < count; ++i) {
@@ -49,10 +52,10 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
     return;
   }
   const auto& model = project->model;
-  dirty_ |= ChannelCombo("input", &input_, model.inputs(), model.input_names, "u");
+  // The tool line wraps in a narrow tile instead of drawing widgets over each other.
+  dirty_ |= ChannelCombo("input", &input_, model.inputs(), model.input_names, "u", false);
   host.mark("Bode plot>input");
-  ImGui::SameLine();
-  dirty_ |= ChannelCombo("output", &output_, model.outputs(), model.output_names, "y");
+  dirty_ |= ChannelCombo("output", &output_, model.outputs(), model.output_names, "y", true);
   host.mark("Bode plot>output");
   // A bode study with an "overlay" (several parameter values, thesis A figure 2-5) is drawn as
   // such while the checkbox is on; off, the view shows the model's single response.
@@ -63,7 +66,7 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
       break;
     }
   if (overlay_study) {
-    ImGui::SameLine();
+    SameLineIfFits(WithLabel(ImGui::GetFrameHeight(), "overlay"));
     dirty_ |= ImGui::Checkbox("overlay", &overlay_);
     host.mark("Bode plot>overlay");
   }
@@ -71,7 +74,7 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
   const bool large = model.kind == ModelKind::kBlockWithHole;
   const bool running = host.running(kJob);
   if (large && !host.result(kJob) && !running) {
-    ImGui::SameLine();
+    SameLineIfFits(ButtonWidth("Compute"));
     if (ImGui::Button("Compute")) dirty_ = true, requested_ = true;
     host.mark("Bode plot>Compute");
     if (!requested_) {
@@ -115,14 +118,15 @@ void BodeWindow::Draw(const io::Project* project, const Host& host) {
               FormatSignificant(*wp, 4) + " rad/s";
   if (unbounded) readout += std::string(readout.empty() ? "" : "; ") + "gain unbounded towards 0 rad/s";
   PublishReadout("bode", readout);
-  // On the channel line if it fits beside the Export button, else on a line of its own (never
-  // cut by the button).
-  ImGui::SameLine();
-  const float room = ImGui::GetWindowWidth() - 120 * host.ui_scale - ImGui::GetCursorPosX();
-  if (ImGui::CalcTextSize(("   " + readout).c_str()).x > room) ImGui::NewLine();
+  // On the channel line if it fits there beside the Export button, else on a line of its own
+  // (never cut by the button, which goes to the right end of the last line it fits on).
+  const float export_w = ButtonWidth("Export PNG") + ImGui::GetStyle().ItemSpacing.x;
+  SameLineIfFits(ImGui::CalcTextSize(("   " + readout).c_str()).x + export_w);
   ImGui::Text("   %s", readout.c_str());
   if (const Figure* f = r->FindFigure("bode")) {
-    ImGui::SameLine(ImGui::GetWindowWidth() - 110 * host.ui_scale);
+    SameLineIfFits(export_w);
+    const float right = ImGui::GetWindowContentRegionMax().x;
+    ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), right - export_w + ImGui::GetStyle().ItemSpacing.x));
     bool do_export = ImGui::SmallButton("Export PNG");
     host.mark("Bode plot>Export PNG");
     ImVec2 a = ImGui::GetCursorScreenPos();
