@@ -9,46 +9,12 @@ const { test, before, after } = require('node:test');
 const assert = require('node:assert');
 const fs = require('node:fs');
 const path = require('node:path');
-const zlib = require('node:zlib');
 const harness = require('./harness.js');
-const { root, startWorkbench, status, waitFrames, clickItem, openExample } = harness;
+const { root, startWorkbench, status, waitFrames, clickItem, openExample, decodePng } = harness;
 
 const artifacts = path.join(__dirname, 'artifacts');
 
 let workbench;  // { baseUrl, browser, close }
-
-// Minimal PNG decoder (8-bit RGB/RGBA, non-interlaced) for screenshot analysis.
-function decodePng(buf) {
-  let pos = 8, width = 0, height = 0, channels = 4;
-  const idat = [];
-  while (pos < buf.length) {
-    const len = buf.readUInt32BE(pos);
-    const type = buf.toString('ascii', pos + 4, pos + 8);
-    const data = buf.subarray(pos + 8, pos + 8 + len);
-    if (type === 'IHDR') {
-      width = data.readUInt32BE(0);
-      height = data.readUInt32BE(4);
-      channels = data[9] === 6 ? 4 : 3;
-    } else if (type === 'IDAT') idat.push(data);
-    pos += 12 + len;
-  }
-  const raw = zlib.inflateSync(Buffer.concat(idat));
-  const stride = width * channels, out = Buffer.alloc(height * stride);
-  for (let y = 0; y < height; y++) {
-    const f = raw[y * (stride + 1)], line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
-    for (let x = 0; x < stride; x++) {
-      const a = x >= channels ? out[y * stride + x - channels] : 0;
-      const b = y > 0 ? out[(y - 1) * stride + x] : 0;
-      const c = x >= channels && y > 0 ? out[(y - 1) * stride + x - channels] : 0;
-      let v = line[x];
-      if (f === 1) v += a; else if (f === 2) v += b; else if (f === 3) v += (a + b) >> 1;
-      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
-      out[y * stride + x] = v & 255;
-    }
-  }
-  return { width, height, channels, pixels: out };
-}
 
 function distinctColours(img) {
   const seen = new Set();
