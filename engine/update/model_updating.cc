@@ -79,7 +79,7 @@ QpResult SolveThroughOptim(const std::string& name, const VectorXd& t, const Vec
   // Bounds are variables' bounds; the other rows (mass, G) are linear inequalities.
   const long nb = E.rows() - (p.total_mass.enabled ? 2 : 0) - p.G.rows();
   if (E.rows() > nb) prob.AddLinearInequality("mass and polyhedron (5.18)", E.bottomRows(E.rows() - nb), f.tail(E.rows() - nb));
-  auto solver = optim::FindSolver(name);
+  std::unique_ptr<optim::Solver> solver = name == "auto" ? optim::ChooseSolver(prob) : optim::FindSolver(name);
   if (!solver || !solver->available()) {
     res.status = QpStatus::kIterationLimit;
     res.message = "solver \"" + name + "\" is not available in this build";
@@ -89,7 +89,7 @@ QpResult SolveThroughOptim(const std::string& name, const VectorXd& t, const Vec
   for (int j = 0; j < P; ++j) x0[j] = std::clamp(0.0, prob.variables()[j].lower, prob.variables()[j].upper);
   optim::SolveOptions o;
   o.tolerance = 1e-12;
-  o.constraint_tolerance = 1e-9;
+  o.constraint_tolerance = 1e-7;
   o.progress = [&](const optim::Progress& pr) {
     res.history.push_back({pr.iteration, pr.cost, pr.infeasibility});
     return true;

@@ -54,6 +54,9 @@ model::StructuralModel Lumped3() {
   net.AddSpring(1, 2, structure::LumpedValue::Of(100.0));
   s.spec = net;
   s.modal.solver.num_modes = 3;
+  s.modal.damping = VectorXd::Constant(1, 0.01);
+  s.modal.actuator_dofs = {2};
+  s.modal.sensors = {modal::ModalSensor{2}};
   return s;
 }
 
@@ -89,6 +92,9 @@ TEST(UpdateBeam, ExpansionByShapeFunctionsAndRecovery) {
   beam.masses.push_back({0, 0.05, 1e-5});
   s.spec = beam;
   s.modal.solver.num_modes = 8;
+  s.modal.damping = VectorXd::Constant(1, 0.01);
+  s.modal.actuator_dofs = {2};
+  s.modal.sensors = {modal::ModalSensor{2}};
   const model::StructuralAnalysis a = model::AnalyzeStructure(s);
   ASSERT_EQ(a.free_dofs, 12);
   UpdatingProblem p;
