@@ -262,16 +262,18 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
     Panel panel;
     panel.x_label = "measured mode";
     panel.y_label = "error [%]";
-    panel.x_unit = AxisUnit::kInteger;
     Series before, after;
     before.label = "nominal model";
     after.label = "updated model";
     before.kind = after.kind = SeriesKind::kBars;
+    // Bars are 0.8 x-units wide: mode i's pair is centred at 2.2 i, labelled by a tick.
     for (size_t i = 0; i < res.after.modes.size(); ++i) {
-      before.x.push_back(i + 1 - 0.2);
+      const double c = 2.2 * (i + 1);
+      before.x.push_back(c - 0.45);
       before.y.push_back(res.before.modes[i].error_percent);
-      after.x.push_back(i + 1 + 0.2);
+      after.x.push_back(c + 0.45);
       after.y.push_back(res.after.modes[i].error_percent);
+      panel.x_ticks.push_back({c, std::to_string(i + 1)});
     }
     panel.series = {before, after};
     f.panels.push_back(std::move(panel));
