@@ -1,5 +1,7 @@
 #include "assign/assignment_problem.h"
 
+#include "assign/bounded_least_squares.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -124,7 +126,74 @@ AssignmentProblem::AssignmentProblem(const AssignmentSpec& spec) : spec_(&spec) 
       hi[k] = lc.upper;
     }
     base_.AddLinearConstraint("assignment constraints (eq. 2.1)", A, lo, hi);
+    Ac_ = A;
+    ac_lo_ = lo;
+    ac_hi_ = hi;
+  } else {
+    Ac_ = Mat::Zero(0, nz);
   }
+}
+
+double AssignmentProblem::ScaledCost(const Vec& z) const {
+  Vec w(terms_.size());
+  for (size_t i = 0; i < terms_.size(); ++i) w[i] = z[terms_[i].x] * z[terms_[i].y];
+  return (r0_ + Jz_ * z + Jw_ * w).squaredNorm();
+}
+
+void AssignmentProblem::Affine(const Vec& z, bool x_block, Mat& A, Vec& b) const {
+  const int first = x_block ? 0 : nx_, count = x_block ? nx_ : ny();
+  A = Jz_.middleCols(first, count);
+  b = r0_ + Jz_ * z - A * z.segment(first, count);
+  // w_i = x̂_r y_s: its column joins x̂_r's (scaled by the held y_s) or y_s's (by the held x̂_r).
+  for (size_t i = 0; i < terms_.size(); ++i) {
+    const int r = terms_[i].x, s = terms_[i].y;
+    if (x_block) A.col(r) += Jw_.col(i) * z[s];
+    else A.col(s - nx_) += Jw_.col(i) * z[r];
+  }
+}
+
+Vec AssignmentProblem::SolveBlock(const Vec& z, bool x_block) const {
+  const int first = x_block ? 0 : nx_, count = x_block ? nx_ : ny();
+  if (count == 0) return z;
+  Mat A;
+  Vec b;
+  Affine(z, x_block, A, b);
+  const Vec lo = base_.lower_bounds().segment(first, count), hi = base_.upper_bounds().segment(first, count);
+  const Mat C = Ac_.middleCols(first, count);
+  const Vec held = Ac_ * z - C * z.segment(first, count);
+  Vec clo(Ac_.rows()), chi(Ac_.rows());
+  if (Ac_.rows() > 0) {
+    clo = ac_lo_ - held;
+    chi = ac_hi_ - held;
+  }
+  const BoundedLeastSquaresResult r = SolveBoundedLeastSquares(A, b, lo, hi, C, clo, chi, z.segment(first, count));
+  Vec out = z;
+  // The active-set result is no worse than the (clipped) start by construction; keep z if
+  // rounding says otherwise.
+  Vec candidate = z;
+  candidate.segment(first, count) = r.v;
+  if (ScaledCost(candidate) <= ScaledCost(z) || BoundsViolation(z) > 0) out = candidate;
+  return out;
+}
+
+Vec AssignmentProblem::SolveXGivenY(const Vec& z) const { return SolveBlock(z, true); }
+Vec AssignmentProblem::SolveYGivenX(const Vec& z) const { return SolveBlock(z, false); }
+
+Vec AssignmentProblem::AlternatingLeastSquares(const Vec& z0, int sweeps, double rel_tol, double abs_tol,
+                                               int* done) const {
+  Vec z = z0;
+  double cost = ScaledCost(z);
+  int k = 0;
+  while (k < sweeps && cost > abs_tol) {
+    z = SolveYGivenX(SolveXGivenY(z));
+    ++k;
+    const double next = ScaledCost(z);
+    const bool stalled = next > cost * (1 - rel_tol);
+    cost = next;
+    if (stalled) break;
+  }
+  if (done) *done = k;
+  return z;
 }
 
 optim::McCormickHomotopy AssignmentProblem::Homotopy() const {

@@ -69,6 +69,22 @@ class AssignmentProblem {
   /// bounds) and every unknown at the middle of its interval.
   Vec DefaultStart() const;
 
+  /// For fixed unknown entries y the scaled residual is affine in x̂ (and for fixed x̂ in y): the
+  /// issue's "linear least squares in x for fixed y". A block of z is replaced by the optimum of
+  /// that bounded, linearly constrained least squares (bounded_least_squares.h), the other block
+  /// held. From a feasible point the scaled cost never rises; from an infeasible one (a random
+  /// start) the block is clipped to its bounds and a row of eq. (2.1) it violates is not violated
+  /// more.
+  Vec SolveXGivenY(const Vec& z) const;
+  Vec SolveYGivenX(const Vec& z) const;
+  /// Alternating sweeps x | y, then y | x, until the scaled cost falls by less than `rel_tol`
+  /// (relative) in a sweep or reaches `abs_tol`, at most `sweeps`; returns the point, *done the
+  /// sweeps made.
+  Vec AlternatingLeastSquares(const Vec& z, int sweeps, double rel_tol = 1e-6, double abs_tol = 0.0,
+                              int* done = nullptr) const;
+  /// ‖r(z)‖², the optimizer's scaled cost (residual and penalty) / ρ², from the lifted data.
+  double ScaledCost(const Vec& z) const;
+
  private:
   const AssignmentSpec* spec_;
   int nx_ = 0;
@@ -80,6 +96,12 @@ class AssignmentProblem {
   Mat Jz_, Jw_;
   std::vector<optim::BilinearTerm> terms_;
   optim::Problem base_;
+  // Linear constraints of eq. (2.1) on scaled z (0 rows when none).
+  Mat Ac_;
+  Vec ac_lo_, ac_hi_;
+  // r = b + A v with v the x̂ block (x_block) or the y block of z, the other block held.
+  void Affine(const Vec& z, bool x_block, Mat& A, Vec& b) const;
+  Vec SolveBlock(const Vec& z, bool x_block) const;
 };
 
 }  // namespace ew::assign

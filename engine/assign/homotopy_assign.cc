@@ -15,6 +15,10 @@ std::optional<std::string> AssignOptions::Validate() const {
   if (homotopy_steps < 2)
     return "homotopy_steps: expected at least 2 (lambda = 0 and 1), got " + std::to_string(homotopy_steps);
   if (starts < 1) return "starts: expected a positive number, got " + std::to_string(starts);
+  if (start_ls_sweeps < 0) return "start_ls_sweeps: expected 0 or more, got " + std::to_string(start_ls_sweeps);
+  if (polish_ls_sweeps < 0) return "polish_ls_sweeps: expected 0 or more, got " + std::to_string(polish_ls_sweeps);
+  if (!(homotopy_tolerance >= 0) || homotopy_tolerance >= 1)
+    return "homotopy_tolerance: expected a number in [0, 1), got " + optim::FormatNumber(homotopy_tolerance);
   return solve.Validate();
 }
 
@@ -71,10 +75,25 @@ void Snap(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std:
   }
 }
 
+// Alternating least squares after the last solve, kept when it lowers the cost.
+void PolishAlternating(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std::string& message) {
+  if (options.polish_ls_sweeps <= 0) return;
+  int done = 0;
+  const Vec als = p.AlternatingLeastSquares(z, options.polish_ls_sweeps, 1e-6, 0.0, &done);
+  const double before = p.ScaledCost(z), after = p.ScaledCost(als);
+  if (after < before && p.BoundsViolation(als) <= std::max(1e-9, p.BoundsViolation(z))) {
+    z = als;
+    message += "; alternating least squares: " + std::to_string(done) + " sweep(s), cost " +
+               optim::FormatNumber(before) + " -> " + optim::FormatNumber(after);
+  }
+}
+
 }  // namespace
 
-AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& start, const AssignOptions& options) {
+AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& given_start, const AssignOptions& options) {
   AssignOutcome out;
+  const Vec start = options.start_ls_sweeps > 0 ? p.AlternatingLeastSquares(given_start, options.start_ls_sweeps)
+                                                : given_start;
   const optim::Problem original = p.Original();
   std::string why;
   auto solver = SelectSolver(options.solver, original, &why);
@@ -91,13 +110,16 @@ AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& start, const Assi
     out.solves = 1;
     out.status = r.status;
     out.message = (p.terms().empty() ? "linear least squares: " : "local solve: ") + r.BriefReport();
-    Finish(p, r.x.size() == start.size() ? r.x : start, out);
+    Vec z = r.x.size() == start.size() ? r.x : start;
+    if (r.ok() && !p.terms().empty()) PolishAlternating(p, options, z, out.message);
+    Finish(p, z, out);
     return out;
   }
   const optim::McCormickHomotopy hom = p.Homotopy();
   optim::HomotopyOptions ho;
   ho.steps = options.homotopy_steps;
   optim::SolveOptions so = options.solve;
+  if (options.homotopy_tolerance > 0) so.tolerance = options.homotopy_tolerance;
   const optim::ProblemFamily family = hom.Family();
   optim::HomotopyResult h;
   if (options.on_step) {
@@ -146,6 +168,7 @@ AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& start, const Assi
     out.message += "; polish: " + r.BriefReport();
     if (!h.completed && r.ok()) out.status = SolveStatus::kSolved;
   }
+  PolishAlternating(p, options, z, out.message);
   Snap(p, options, z, out.message);
   Finish(p, z, out);
   return out;

@@ -33,6 +33,15 @@ struct AssignOptions {
   /// starts − 1 uniform samples in the bounds (seeded, reproducible: optim/multi_start.h); the
   /// lowest final cost wins.
   int starts = 1;
+  /// Linear least squares in one block for the other held (AssignmentProblem::
+  /// AlternatingLeastSquares): sweeps x | y, y | x applied to each start before its solve
+  /// (start_ls_sweeps), and after the last solve (polish_ls_sweeps; kept only when it lowers the
+  /// cost). 0 disables.
+  int start_ls_sweeps = 0;
+  int polish_ls_sweeps = 0;
+  /// Optimality tolerance of the homotopy steps λ < 1 (0: solve.tolerance); the polish always
+  /// uses solve.tolerance.
+  double homotopy_tolerance = 0.0;
   std::uint64_t seed = 1;
   /// "auto" (optim::ChooseSolver: Ipopt natively, NLopt SLSQP in WASM) or a backend's name.
   /// Default SLSQP: on these degenerate zero-residual least squares Ipopt's limited-memory
