@@ -75,13 +75,15 @@ void Snap(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std:
   }
 }
 
-// Alternating least squares after the last solve, kept when it lowers the cost.
+// Alternating least squares after the last solve, kept when it lowers the cost by a tenth or more.
 void PolishAlternating(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std::string& message) {
   if (options.polish_ls_sweeps <= 0) return;
   int done = 0;
   const Vec als = p.AlternatingLeastSquares(z, options.polish_ls_sweeps, 1e-6, 0.0, &done);
   const double before = p.ScaledCost(z), after = p.ScaledCost(als);
-  if (after < before && p.BoundsViolation(als) <= std::max(1e-9, p.BoundsViolation(z))) {
+  // Kept only for a real gain (a tenth): on problems with a nonzero optimum the sweeps move
+  // within the optimizer's tolerance and would only undo a zero the snap below needs.
+  if (after < 0.9 * before && p.BoundsViolation(als) <= std::max(1e-9, p.BoundsViolation(z))) {
     z = als;
     message += "; alternating least squares: " + std::to_string(done) + " sweep(s), cost " +
                optim::FormatNumber(before) + " -> " + optim::FormatNumber(after);

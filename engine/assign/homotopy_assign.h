@@ -35,13 +35,22 @@ struct AssignOptions {
   int starts = 1;
   /// Linear least squares in one block for the other held (AssignmentProblem::
   /// AlternatingLeastSquares): sweeps x | y, y | x applied to each start before its solve
-  /// (start_ls_sweeps), and after the last solve (polish_ls_sweeps; kept only when it lowers the
-  /// cost). 0 disables.
+  /// (start_ls_sweeps), and after the last solve, before the snap (polish_ls_sweeps; kept only
+  /// when it lowers the cost). 0 disables. Measured over 20 starts of each thesis problem
+  /// (bench/assign_cross, docs/validation_notes/assign_success_rate_5dof.md): the polish takes
+  /// the exact problems' residuals from ~1e-10 to ~1e-20 N² relative levels and costs
+  /// milliseconds, so it is on; the start sweeps help Example 2 (16 → 19 of 20) but send the
+  /// default start of the 5-dof problem and of Example 1 to worse points, so they are off.
   int start_ls_sweeps = 0;
-  int polish_ls_sweeps = 0;
+  int polish_ls_sweeps = 50;
   /// Optimality tolerance of the homotopy steps λ < 1 (0: solve.tolerance); the polish always
-  /// uses solve.tolerance.
-  double homotopy_tolerance = 0.0;
+  /// uses solve.tolerance. 1e-6 against 1e-8: the intermediate steps only have to stay on the
+  /// path, the polish (SLSQP, then the alternating sweeps) finishes the point. Over 20 starts
+  /// (with the alternating polish) the feeder's time per start falls from 2.4 to 1.2 s and the
+  /// successes rise (5-dof 18 → 20, feeder 17 → 20, Example 1 6 → 8, Example 2 16 → 17). 1e-5
+  /// halves the feeder's time again (0.6 s, Example 1 11 of 20) but ends Example 2 at another
+  /// point of the same residual with cosine 0.9962 < the 0.997 asserted; 1e-4 loses Example 1.
+  double homotopy_tolerance = 1e-6;
   std::uint64_t seed = 1;
   /// "auto" (optim::ChooseSolver: Ipopt natively, NLopt SLSQP in WASM) or a backend's name.
   /// Default SLSQP: on these degenerate zero-residual least squares Ipopt's limited-memory
