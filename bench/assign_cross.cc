@@ -3,6 +3,12 @@
 // its homotopy steps and result, and the success rate over 20 starts (seed 1) of the homotopy
 // against a plain local solve from the same starts. Goal: under 2 s natively for each problem.
 // Built natively and to WASM; make bench prints both medians and their ratio.
+//
+// Each problem is timed three times under the same load (the shared 2-core machine's timings move
+// by 2x with other builds running): with the defaults of AssignOptions (the alternating
+// least-squares polish on), as "<name>_no_ls_polish" (polish_ls_sweeps = 0: the configuration
+// before it) and as "<name>_steps_1e-6" (homotopy_tolerance = 1e-6, the opt-in speed-up for
+// exactly assignable problems, homotopy_assign.h).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -34,6 +40,14 @@ int main() {
   for (const Case& c : cases) {
     AssignOutcome last;
     ew::bench::Case(c.name, [&] { last = SolveAssignment(c.spec); }, 5, 30.0);
+    AssignOptions no_ls, loose;
+    no_ls.polish_ls_sweeps = 0;
+    loose.homotopy_tolerance = 1e-6;
+    AssignOutcome a, b;
+    ew::bench::Case(c.name + "_no_ls_polish", [&] { a = SolveAssignment(c.spec, no_ls); }, 5, 30.0);
+    ew::bench::Case(c.name + "_steps_1e-6", [&] { b = SolveAssignment(c.spec, loose); }, 5, 30.0);
+    std::printf("  residual N^2: defaults %.4g, no_ls_polish %.4g, steps_1e-6 %.4g\n", last.residual + last.penalty,
+                a.residual + a.penalty, b.residual + b.penalty);
     const AssignmentProblem p(c.spec);
     const AssignmentReport rep = MakeReport(c.spec, last.x, p.BoundsViolation(last.z));
     std::printf("  %s: %s; homotopy solves %d, residual %.4g N^2", c.name.c_str(), last.ok() ? "solved" : "failed",

@@ -44,13 +44,15 @@ struct AssignOptions {
   int start_ls_sweeps = 0;
   int polish_ls_sweeps = 50;
   /// Optimality tolerance of the homotopy steps λ < 1 (0: solve.tolerance); the polish always
-  /// uses solve.tolerance. 1e-6 against 1e-8: the intermediate steps only have to stay on the
-  /// path, the polish (SLSQP, then the alternating sweeps) finishes the point. Over 20 starts
-  /// (with the alternating polish) the feeder's time per start falls from 2.4 to 1.2 s and the
-  /// successes rise (5-dof 18 → 20, feeder 17 → 20, Example 1 6 → 8, Example 2 16 → 17). 1e-5
-  /// halves the feeder's time again (0.6 s, Example 1 11 of 20) but ends Example 2 at another
-  /// point of the same residual with cosine 0.9962 < the 0.997 asserted; 1e-4 loses Example 1.
-  double homotopy_tolerance = 1e-6;
+  /// uses solve.tolerance. Measured over 20 starts with the alternating polish (docs/
+  /// validation_notes/assign_success_rate_5dof.md): 1e-6 halves the feeder's time per start
+  /// (2.4 → 1.2 s) and raises the successes (5-dof 20, feeder 20, Example 1 8, Example 2 17 of
+  /// 20; 1e-5: feeder 0.6 s, Example 1 11), but it moves the single-start end points of the
+  /// chapter 3 problems to other points: Example 1's default start to 1.481e7 N² with cosine
+  /// 0.99964 (the example project checks 0.9999 ± 5e-5), Example 2's (1e-5) to cosine 0.9962 <
+  /// the 0.997 its test asserts. So the default keeps the steps at solve.tolerance; a study
+  /// of an exactly assignable problem (the feeder) can set it.
+  double homotopy_tolerance = 0.0;
   std::uint64_t seed = 1;
   /// "auto" (optim::ChooseSolver: Ipopt natively, NLopt SLSQP in WASM) or a backend's name.
   /// Default SLSQP: on these degenerate zero-residual least squares Ipopt's limited-memory

@@ -94,8 +94,8 @@ TEST(AssignCombined, PrimaryAndAuxiliaryModificationTogether) {
     std::printf("combined: %s %.5f Hz, cosine %.6f\n", m.target.c_str(), m.frequency_hz, m.cosine);
   // With the primary system modifiable as well, the residual falls far below Example 1's
   // (1.376e7 N² at best with the auxiliary subsystem alone, docs/validation_notes/
-  // auxiliary_ex1.md): reached 5.39e4 N² from the default start, 49.9995 / 60.0004 Hz, cosines
-  // 0.999998 / 1.000000. It does not reach zero: the complete vectors of [9] are prescribed on
+  // auxiliary_ex1.md): reached 1.04e4 N² from the default start, 50.0002 / 59.9999 Hz, cosines
+  // 0.999999 / 1.000000 (5.39e4 N² with homotopy_tolerance = 1e-6). It does not reach zero: the complete vectors of [9] are prescribed on
   // all five primary dofs and the printed full assignment of [9] is not exact either (FINDINGS).
   EXPECT_LE(o.residual + o.penalty, 1e5);
   ASSERT_EQ(rep.after.size(), 2u);
