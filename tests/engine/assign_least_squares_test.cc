@@ -5,10 +5,12 @@
 // matrices, and the alternating sweeps never raising the cost.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "assign/assignment_problem.h"
 #include "assign/bounded_least_squares.h"
+#include "assign/homotopy_assign.h"
 #include "assign/thesis_b_problems.h"
 
 namespace ew::assign {
@@ -177,6 +179,26 @@ TEST(AssignLeastSquares, BlockSolvesLowerTheCostOfTheThesisProblems) {
       EXPECT_LE(p.ScaledCost(za), p.ScaledCost(zy) * (1 + 1e-12));
     }
   }
+}
+
+TEST(AssignLeastSquares, AlternatingPolishOnTheExactProblems) {
+  // The 5-dof problem from the default start: the SLSQP polish ends at 4.0e-17 N², the
+  // alternating sweeps after it at 3.9e-21 N² (rounding of terms of 1e5 N per unit amplitude);
+  // the frequencies and bounds stay as asserted in assign_partial_test.cc. Without the sweeps the
+  // result is the one before (polish_ls_sweeps = 0).
+  const AssignmentSpec s = FiveDofPartial();
+  AssignOptions with, without;
+  without.polish_ls_sweeps = 0;
+  const AssignOutcome a = SolveAssignment(s, with), b = SolveAssignment(s, without);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  std::printf("5-dof default start: residual %.4g N^2 with the alternating polish, %.4g without\n", a.residual,
+              b.residual);
+  EXPECT_NE(a.message.find("alternating least squares"), std::string::npos) << a.message;
+  EXPECT_LE(a.residual, 1e-19);
+  EXPECT_LT(a.residual, 1e-2 * b.residual);
+  const AssignmentProblem p(s);
+  EXPECT_LE(p.BoundsViolation(a.z), 1e-9);
 }
 
 }  // namespace
