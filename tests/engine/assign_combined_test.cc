@@ -160,8 +160,7 @@ TEST(AssignCombined, RemovalRuleOnAHandMadeDesign) {
   // The report's full matrices keep all 9 dofs (the JSON tables): rows of removed dofs are zero.
   EXPECT_EQ(rep.M.rows(), 9);
   EXPECT_EQ(rep.M.row(6).norm() + rep.K.row(6).norm() + rep.M.row(8).norm() + rep.K.row(8).norm(), 0.0);
-  // Without the auxiliary subsystem's effect on the 50/60 Hz pair the full assignment of [9]
-  // is not exact any more (m6 on k26 couples to mass 2); the assignment is still reported.
+  // Both targets are still matched on the reduced system.
   EXPECT_EQ(rep.after.size(), 2u);
 }
 
