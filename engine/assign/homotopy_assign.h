@@ -33,6 +33,26 @@ struct AssignOptions {
   /// starts − 1 uniform samples in the bounds (seeded, reproducible: optim/multi_start.h); the
   /// lowest final cost wins.
   int starts = 1;
+  /// Linear least squares in one block for the other held (AssignmentProblem::
+  /// AlternatingLeastSquares): sweeps x | y, y | x applied to each start before its solve
+  /// (start_ls_sweeps), and after the last solve, before the snap (polish_ls_sweeps; kept only
+  /// when it lowers the cost). 0 disables. Measured over 20 starts of each thesis problem
+  /// (bench/assign_cross, docs/validation_notes/assign_success_rate_5dof.md): the polish takes
+  /// the exact problems' residuals from ~1e-10 to ~1e-20 N² relative levels and costs
+  /// milliseconds, so it is on; the start sweeps help Example 2 (16 → 19 of 20) but send the
+  /// default start of the 5-dof problem and of Example 1 to worse points, so they are off.
+  int start_ls_sweeps = 0;
+  int polish_ls_sweeps = 50;
+  /// Optimality tolerance of the homotopy steps λ < 1 (0: solve.tolerance); the polish always
+  /// uses solve.tolerance. Measured over 20 starts with the alternating polish (docs/
+  /// validation_notes/assign_success_rate_5dof.md): 1e-6 halves the feeder's time per start
+  /// (2.4 → 1.2 s) and raises the successes (5-dof 20, feeder 20, Example 1 8, Example 2 17 of
+  /// 20; 1e-5: feeder 0.6 s, Example 1 11), but it moves the single-start end points of the
+  /// chapter 3 problems to other points: Example 1's default start to 1.481e7 N² with cosine
+  /// 0.99964 (the example project checks 0.9999 ± 5e-5), Example 2's (1e-5) to cosine 0.9962 <
+  /// the 0.997 its test asserts. So the default keeps the steps at solve.tolerance; a study
+  /// of an exactly assignable problem (the feeder) can set it.
+  double homotopy_tolerance = 0.0;
   std::uint64_t seed = 1;
   /// "auto" (optim::ChooseSolver: Ipopt natively, NLopt SLSQP in WASM) or a backend's name.
   /// Default SLSQP: on these degenerate zero-residual least squares Ipopt's limited-memory
