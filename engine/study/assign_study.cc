@@ -4,6 +4,7 @@
 // engine/assign/assign_json.h; the results follow Tables 2.2/2.3 and 3.2/3.3 and figure 2.2.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "assign/assign_json.h"
 #include "assign/assignment_problem.h"
@@ -87,6 +88,12 @@ AssignmentSpec ReadSpec(const io::Project& p, const io::JsonReader& s) {
   return spec;
 }
 
+std::string Printf(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
 Table MatrixTable(const Eigen::MatrixXd& A) {
   Table t;
   for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
@@ -134,8 +141,80 @@ Figure FrfFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep
       panel.series.push_back(std::move(s));
     }
   }
-  for (const auto& t : spec.targets) panel.marker_lines.push_back({t.frequency_hz, t.name, -1, ""});
+  // The desired frequencies as grey dashed lines, each named at its foot (one legend entry).
+  for (size_t h = 0; h < spec.targets.size(); ++h) {
+    const auto& t = spec.targets[h];
+    panel.marker_lines.push_back({t.frequency_hz, h == 0 ? "target frequencies" : "##target" + std::to_string(h), 7,
+                                  t.name + ": " + Printf("%.6g", t.frequency_hz) + " Hz"});
+  }
   f.panels.push_back(std::move(panel));
+  return f;
+}
+
+// The mode-shape comparison (the shapes of thesis B figures 2.4, 2.5 and the vectors of Tables
+// 2.3, 3.3 on one axis), one panel per target: the desired entries (markers),
+// the bounds of the unknown entries (shaded), and the original and obtained matched modes over
+// all dofs, each scaled to the desired entries by least squares (MatchTargets: sign and scale
+// of the desired vector), so the three read on one axis.
+Figure ModeComparisonFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep) {
+  Figure f;
+  f.name = "mode_comparison";
+  f.title = "Mode shapes: desired, original and obtained (scaled to the desired entries)";
+  f.columns = std::min<int>(2, std::max<size_t>(1, spec.targets.size()));
+  f.link_x = false;
+  const int n = spec.dofs();
+  for (size_t h = 0; h < spec.targets.size(); ++h) {
+    const assign::TargetSpec& t = spec.targets[h];
+    Panel panel;
+    panel.title = t.name + " at " + Printf("%.6g", t.frequency_hz) + " Hz: cosine " +
+                  Printf("%.4f", rep.before[h].cosine) + " -> " + Printf("%.4f", rep.after[h].cosine);
+    panel.x_label = "dof";
+    panel.y_label = "entry";
+    panel.x_limits = std::make_pair(0.5, n + 0.5);
+    if (n <= 12)
+      for (int j = 0; j < n; ++j) panel.x_ticks.push_back({j + 1.0, spec.DofName(j)});
+    else
+      panel.x_unit = AxisUnit::kInteger;
+    Series desired;
+    desired.label = "desired";
+    desired.kind = SeriesKind::kMarkers;
+    desired.marker = MarkerShape::kSquare;
+    desired.color = 0;
+    for (int j = 0; j < n; ++j) {
+      const assign::EntrySpec& e = t.entries[j];
+      if (e.HasDesired()) {
+        desired.x.push_back(j + 1.0);
+        desired.y.push_back(e.desired);
+      }
+      if (!e.prescribed) {
+        ShadedRegion b;
+        b.label = panel.regions.empty() ? "bounds of the unknowns" : "##bounds" + std::to_string(j);
+        b.x = {j + 0.75, j + 1.25};
+        b.y_low = {e.lower, e.lower};
+        b.y_high = {e.upper, e.upper};
+        b.color = 0;
+        panel.regions.push_back(std::move(b));
+      }
+    }
+    const auto shape = [&](const assign::MatchedPair& m, const char* what, LineStyle style, int color) {
+      Series s;
+      s.label = std::string(what) + " (" + Printf("%.2f", m.frequency_hz) + " Hz)";
+      s.kind = SeriesKind::kLineMarkers;
+      s.style = style;
+      s.color = color;
+      s.width = style == LineStyle::kSolid ? 2.0f : 1.5f;
+      s.marker = style == LineStyle::kSolid ? MarkerShape::kCircle : MarkerShape::kDiamond;
+      for (int j = 0; j < m.vector.size(); ++j) {
+        s.x.push_back(j + 1.0);
+        s.y.push_back(m.vector[j]);
+      }
+      return s;
+    };
+    if (rep.before[h].vector.size()) panel.series.push_back(shape(rep.before[h], "original", LineStyle::kDashed, 1));
+    if (rep.after[h].vector.size()) panel.series.push_back(shape(rep.after[h], "obtained", LineStyle::kSolid, 2));
+    panel.series.push_back(std::move(desired));  // on top
+    f.panels.push_back(std::move(panel));
+  }
   return f;
 }
 
@@ -153,14 +232,27 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   o.starts = static_cast<int>(in.Integer("starts"));
   o.seed = static_cast<std::uint64_t>(in.Integer("seed"));
   o.solver = in.String("solver");
+  // Live progress over λ (thesis B Table 2.1): every homotopy step of every start is a point of
+  // the run's history (iteration = steps so far over all starts, cost = the scaled cost (2.3) /
+  // ρ²) and a stage "start k of n: lambda = ..."; a start begins where λ falls back to 0. A run
+  // without bilinear terms or with method "local" solves once per start and reports no steps.
+  int start = 0, steps = 0;
+  double last_lambda = optim::kInf;
   o.on_step = [&](double lambda, double cost) {
-    control.Report(0.05 + 0.85 * lambda, "homotopy, lambda = " + std::to_string(lambda));
-    control.ReportIteration(static_cast<int>(std::lround(lambda * (o.homotopy_steps - 1))), cost, 0.0);
+    if (lambda <= last_lambda) ++start;
+    last_lambda = lambda;
+    const double done = (start - 1 + lambda) / o.starts;
+    control.Report(0.05 + 0.85 * done, "start " + std::to_string(start) + " of " + std::to_string(o.starts) +
+                                           ": homotopy lambda = " + Printf("%.3f", lambda) + ", cost " +
+                                           Printf("%.4g", cost));
+    control.ReportIteration(++steps, cost, 0.0);
     return !control.Cancelled();
   };
+  control.Report(0.05, o.method == assign::AssignMethod::kLocal ? "local solve" : "homotopy");
   const assign::AssignOutcome out = assign::SolveAssignment(spec, o);
   r.log.push_back(out.message);
-  if (out.status == optim::SolveStatus::kCancelled) {
+  // A cancel during a later start leaves the first start's result as the best: still cancelled.
+  if (out.status == optim::SolveStatus::kCancelled || control.Cancelled()) {
     r.status = StudyStatus::kCancelled;
     r.message = "cancelled";
     return r;
@@ -243,6 +335,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   const int input = in.Has("frf_input") ? static_cast<int>(in.Integer("frf_input"))
                                         : static_cast<int>(p.model.Analysis().free_dofs) - 1;
   r.figures.push_back(FrfFigure(partial, rep, input, in.Number("frf_damping"), static_cast<int>(in.Integer("frf_points"))));
+  r.figures.push_back(ModeComparisonFigure(partial, rep));
   control.Report(1.0, "done");
   return r;
 }
@@ -255,7 +348,7 @@ StudyType AssignPassiveStudyType() {
   t.description =
       "Eigenstructure assignment by structural modification: partial eigenvectors by homotopy optimization, "
       "auxiliary subsystems (thesis B ch. 2-3)";
-  t.figures = {"frf"};
+  t.figures = {"frf", "mode_comparison"};
   t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { ReadSpec(p, s); };
   t.run = Run;
