@@ -206,6 +206,8 @@ void App::StudyPanelWindow(ViewSlot& slot) {
     select_figure_ = figure;
     show_results_ = true;
   };
+  hooks.project = project();
+  hooks.mark = [this, title = std::string(slot.view->panel_title())](const std::string& n) { Mark(title + ">" + n); };
   slot.view->DrawPanel(*spec, running ? nullptr : ResultOf(name), running, hooks);
   ImGui::End();
 }

@@ -24,6 +24,11 @@ struct StudyViewHooks {
   std::function<void()> run;
   /// Shows figure `name` of the study's result in the Study results window.
   std::function<void(const std::string& name)> inspect;
+  /// The open project (the study's model: dof names, the structure's elements); null when none.
+  const io::Project* project = nullptr;
+  /// Records the last drawn item's rectangle as "<panel title>><name>" for the browser tests
+  /// (window.ewStatus().items); may be empty.
+  std::function<void(const std::string& name)> mark;
 };
 
 class StudyView {
