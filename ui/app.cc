@@ -726,6 +726,7 @@ void App::ResultsView() {
       if (!slot.view->result_tab() || !slot.view->Serves(r->study_type)) continue;
       const bool open = ImGui::BeginTabItem(slot.view->result_tab());
       TabLabelTooltip(slot.view->result_tab());
+      Mark(std::string("Study results>") + slot.view->result_tab());
       if (open) {
         slot.view->DrawResultTab(*r);
         ImGui::EndTabItem();

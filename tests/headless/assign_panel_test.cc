@@ -1,7 +1,8 @@
 // The assignment panel (ui/views/assign_panel.cc) driven like a user in the workbench: a target
 // frequency typed and applied with Enter is one undo step of the project; an impossible value is
 // refused with the reason under its row while the form keeps it; a structure element marked
-// modifiable becomes an element of the specification with bounds.
+// modifiable becomes an element of the specification with bounds; after a run, the panel and the
+// Study results window's Assignment tab say what was obtained and the progress over lambda.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -97,6 +98,34 @@ TEST(HeadlessAssignPanel, MarkingAStructureSpringModifiableAddsAnElementWithBoun
   EXPECT_EQ(added["spring"], io::Json::array({0, 1}));
   EXPECT_EQ(added["bounds"], io::Json::array({0.0, 75140.0}));  // up to the physical value
   EXPECT_EQ(added["original"], 75140.0);
+}
+
+TEST(HeadlessAssignPanel, AfterARunThePanelAndTheAssignmentTabReadTheResultAndItsProgress) {
+  std::string tab, panel;
+  headless::DriveWorkbench(kAssets + "/examples/partial_5dof.json", 1500, 1000, kAssets,
+                           {{kPanel, true}, {"Study results", true}, {"Bode plot", false}}, 12,
+                           [&](int f, ui::App& app, ImGuiIO& io) {
+                             io.MouseDown[0] = f == 5;
+                             if (f == 1) ASSERT_NE(app.RunStudyNow("partial"), nullptr);
+                             if (f == 4) {
+                               const auto& items = app.automation_items();
+                               auto it = items.find("Study results>Assignment");
+                               ASSERT_NE(it, items.end());
+                               io.MousePos = ImVec2(0.5f * (it->second.first.x + it->second.second.x),
+                                                    0.5f * (it->second.first.y + it->second.second.y));
+                             }
+                             if (f == 10) {
+                               tab = ui::Readouts().count("Assignment") ? ui::Readouts().at("Assignment") : "";
+                               panel = Readout("result");
+                             }
+                           },
+                           /*fixed_layout=*/false);  // the results window is drawn interactively only
+  // Thesis B Table 2.3: 50.00 and 60.00 Hz assigned, cosines 1.0000; 11 homotopy steps (N_lambda).
+  EXPECT_EQ(tab, "target 1: 50.0000 Hz, cosine 1.00000; target 2: 60.0000 Hz, cosine 1.00000; "
+                 "progress: 11 homotopy steps, last: start 1 of 1: homotopy lambda = 1.000, cost " +
+                     tab.substr(tab.rfind("cost ") + 5));
+  EXPECT_NE(panel.find("target 1: 50.0000 Hz"), std::string::npos) << panel;
+  EXPECT_NE(panel.find("cosine 1.00000"), std::string::npos) << panel;
 }
 
 }  // namespace

@@ -2,10 +2,18 @@
 // modifiable parameters with their original values, modifications and bounds, and per target the
 // desired and obtained frequency, its error and the cosine on the desired entries, beside the
 // unmodified system's matched mode. Registered as the "Assignment" tab of the Study results
-// window; the FRFs before and after (figure "frf") are in the generic figure tabs.
+// window; the FRFs before and after (figure "frf") and the mode-shape comparison (figure
+// "mode_comparison") are in the generic figure tabs. Below the tables, the run's progress over λ
+// as the workbench showed it live (the result's history: the cost of every homotopy step of
+// every start). What the tab says is published as the read-out "Assignment" for the browser tests.
 #include <imgui.h>
 
+#include <cstdio>
 #include <string>
+#include <vector>
+
+#include "plot/plot.h"
+#include "views/readouts.h"
 
 #include "views/study_view.h"
 
@@ -39,6 +47,36 @@ void DrawTable(const char* id, const Table& t, const std::vector<const char*>& f
   ImGui::EndTable();
 }
 
+// The homotopy steps of the run (study/assign_study.cc: iteration = steps over all starts, cost
+// = the scaled cost of (2.3)) on a log axis, and the last stage reported.
+void DrawProgress(const StudyResult& r, std::string* readout) {
+  const auto& it = r.history.iterations;
+  std::string last;
+  for (const auto& [f, what] : r.history.progress)
+    if (what.find("lambda") != std::string::npos) last = what;
+  char line[200];
+  std::snprintf(line, sizeof line, "; progress: %zu homotopy steps%s%s", it.size(), last.empty() ? "" : ", last: ",
+                last.c_str());
+  *readout += line;
+  if (it.empty()) return;
+  ImGui::Text("Progress over lambda: %zu homotopy steps (all starts), last: %s", it.size(), last.c_str());
+  std::vector<double> x, y;
+  for (const auto& p : it)
+    if (p.cost > 0) {
+      x.push_back(p.iteration);
+      y.push_back(p.cost);
+    }
+  if (x.empty()) return;
+  if (plot::BeginPlot("cost per homotopy step##assign_progress", ImVec2(-1, 180))) {
+    plot::SetupAxis(plot::Axis::kX, "homotopy step (all starts)", plot::Scale::kLinear, plot::Unit::kInteger);
+    plot::SetupAxis(plot::Axis::kY, "scaled cost", plot::Scale::kLog10);
+    plot::ItemSpec spec;
+    spec.marker = plot::Marker::kCircle;
+    plot::PlotLine("cost", x.data(), y.data(), static_cast<int>(x.size()), spec);
+    plot::EndPlot();
+  }
+}
+
 bool DrawAssignSummary(const StudyResult& r) {
   if (r.study_type != "assign_passive") return false;
   ImGui::TextWrapped("min sum_h alpha_h ||[w_h^2 (M + dM(x)) - (K + dK(x))] u_h(y)||^2 over the feasible set "
@@ -51,6 +89,15 @@ bool DrawAssignSummary(const StudyResult& r) {
     ImGui::Text("residual %.4g N^2, %.0f homotopy solves, bounds violation %.2g", *res, *steps, *viol);
   if (const double* rate = r.Find("success_rate"))
     ImGui::Text("success over %.0f starts: %.0f %%", *r.Find("starts"), 100 * *rate);
+  std::string readout;
+  for (size_t h = 1;; ++h) {
+    const double* f = r.Find("frequency_hz_" + std::to_string(h));
+    const double* c = r.Find("cos_" + std::to_string(h));
+    if (!f || !c) break;
+    char line[96];
+    std::snprintf(line, sizeof line, "%starget %zu: %.4f Hz, cosine %.5f", readout.empty() ? "" : "; ", h, *f, *c);
+    readout += line;
+  }
   if (const Table* t = FindTable(r, "eigenpairs")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Eigenpairs (Tables 2.3, 3.3)");
@@ -66,6 +113,9 @@ bool DrawAssignSummary(const StudyResult& r) {
     ImGui::TextUnformatted("Eigenvectors: desired (value or bounds) and obtained");
     DrawTable("assign_vectors", *t, {"%s"});
   }
+  ImGui::Separator();
+  DrawProgress(r, &readout);
+  PublishReadout("Assignment", readout);
   return true;
 }
 
