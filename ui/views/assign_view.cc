@@ -37,7 +37,11 @@ void CellValue(const io::Json& v, const char* fmt) {
 // Draws `t` with the given column formats (one per column; strings are shown as they are).
 void DrawTable(const char* id, const Table& t, const std::vector<const char*>& formats) {
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX;
-  if (!ImGui::BeginTable(id, static_cast<int>(t.columns.size()), flags)) return;
+  // A scrolling table fills the remaining height unless told otherwise: sized to its rows (and the
+  // horizontal scroll bar), so the tables below it stay in view.
+  const float height = (t.rows.size() + 1) * (ImGui::GetTextLineHeight() + 2 * ImGui::GetStyle().CellPadding.y + 1) +
+                       ImGui::GetStyle().ScrollbarSize + 4;
+  if (!ImGui::BeginTable(id, static_cast<int>(t.columns.size()), flags, ImVec2(0, height))) return;
   for (const std::string& c : t.columns) ImGui::TableSetupColumn(c.c_str());
   ImGui::TableHeadersRow();
   for (const auto& row : t.rows) {
