@@ -248,7 +248,8 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
     control.ReportIteration(++steps, cost, 0.0);
     return !control.Cancelled();
   };
-  control.Report(0.05, o.method == assign::AssignMethod::kLocal ? "local solve" : "homotopy");
+  control.Report(0.05, complete ? "linear least squares (complete assignment)"
+                      : o.method == assign::AssignMethod::kLocal ? "local solve" : "homotopy");
   const assign::AssignOutcome out = assign::SolveAssignment(spec, o);
   r.log.push_back(out.message);
   // A cancel during a later start leaves the first start's result as the best: still cancelled.
