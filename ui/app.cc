@@ -206,6 +206,8 @@ void App::StudyPanelWindow(ViewSlot& slot) {
     select_figure_ = figure;
     show_results_ = true;
   };
+  hooks.project = project();
+  hooks.mark = [this, title = std::string(slot.view->panel_title())](const std::string& n) { Mark(title + ">" + n); };
   slot.view->DrawPanel(*spec, running ? nullptr : ResultOf(name), running, hooks);
   ImGui::End();
 }
@@ -724,6 +726,7 @@ void App::ResultsView() {
       if (!slot.view->result_tab() || !slot.view->Serves(r->study_type)) continue;
       const bool open = ImGui::BeginTabItem(slot.view->result_tab());
       TabLabelTooltip(slot.view->result_tab());
+      Mark(std::string("Study results>") + slot.view->result_tab());
       if (open) {
         slot.view->DrawResultTab(*r);
         ImGui::EndTabItem();
