@@ -81,7 +81,9 @@ feeder = {"name": "feeder", "type": "assign_passive",
   "description": "One eigenpair at 40 Hz with uniform vertical motion of the tray (thesis B §2.4.2)",
   "settings": {"components": [{"type": "beam", "name": "tray", "beam": beam(4.5e3, 12.7)}],
                "auxiliary_dofs": ["zcw1", "zcw2", "zcw3"], "elements": els,
-               "targets": [{"name": "tray mode", "frequency_hz": 40, "entries": entries}], "frf_input": T + 8},
+               "targets": [{"name": "tray mode", "frequency_hz": 40, "entries": entries}], "frf_input": T + 8,
+               # exactly assignable: homotopy steps at 1e-6 give the same end point in a third of the time
+               "homotopy_tolerance": 1e-6},
   "validation": {
     "freq_error_hz_1": ref(0.0, 5e-4, src + ": 40.000 Hz"),
     "cos_1": ref(0.9995, 5e-5, src + ": cosine 0.9995 on the 18 tray entries against (1, 0, 1, 0, ...)"),

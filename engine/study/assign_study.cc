@@ -46,6 +46,10 @@ const SettingsSchema& Schema() {
     s.Add("method", SettingKind::kChoice).Choices({"homotopy", "local"}).Default("homotopy")
         .Doc("homotopy of Table 2.1 (with the final polish) or a plain local solve of (2.3)").Ref("thesis B Table 2.1");
     s.Add("homotopy_steps", SettingKind::kInteger).Range(2, 1000).Default(11).Doc("N_lambda").Ref("thesis B §2.3.5");
+    s.Add("homotopy_tolerance", SettingKind::kNumber).Range(0, 0.1).Default(0)
+        .Doc("optimality tolerance of the homotopy steps lambda < 1 (0: the solver's tolerance; 1e-6 speeds up exactly "
+             "assignable problems such as the feeder, the final step and polish keep the solver's tolerance)")
+        .Ref("thesis B Table 2.1");
     s.Add("starts", SettingKind::kInteger).Range(1, 1000).Default(1)
         .Doc("the default start (no modification, unknowns mid-interval) and random starts in the bounds");
     s.Add("seed", SettingKind::kInteger).Range(0, double(1LL << 53)).Default(1).Doc("seed of the random starts");
@@ -229,6 +233,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   assign::AssignOptions o;
   o.method = in.String("method") == "local" ? assign::AssignMethod::kLocal : assign::AssignMethod::kHomotopy;
   o.homotopy_steps = static_cast<int>(in.Integer("homotopy_steps"));
+  o.homotopy_tolerance = in.Number("homotopy_tolerance");
   o.starts = static_cast<int>(in.Integer("starts"));
   o.seed = static_cast<std::uint64_t>(in.Integer("seed"));
   o.solver = in.String("solver");
