@@ -113,6 +113,12 @@ AssignOutcome SolveFrom(const AssignmentProblem& p, const Vec& given_start, cons
     out.status = r.status;
     out.message = (p.terms().empty() ? "linear least squares: " : "local solve: ") + r.BriefReport();
     Vec z = r.x.size() == start.size() ? r.x : start;
+    // One point of progress per start (λ = 1: there is no path), and the chance to cancel.
+    if (r.ok() && options.on_step && !options.on_step(1.0, r.cost)) {
+      out.status = SolveStatus::kCancelled;
+      Finish(p, z, out);
+      return out;
+    }
     if (r.ok() && !p.terms().empty()) PolishAlternating(p, options, z, out.message);
     Finish(p, z, out);
     return out;
@@ -195,6 +201,13 @@ AssignOutcome SolveAssignment(const AssignmentSpec& spec, const AssignOptions& o
   for (size_t k = 0; k < starts.size(); ++k) {
     AssignOutcome o = SolveFrom(p, starts[k], options);
     solves += o.solves;
+    if (o.status == SolveStatus::kCancelled) {
+      // A cancelled run is cancelled even when an earlier start had a result.
+      best = std::move(o);
+      best.best_start = static_cast<int>(k);
+      best.message = "cancelled during start " + std::to_string(k + 1) + " of " + std::to_string(starts.size());
+      break;
+    }
     costs.push_back(o.ok() ? o.cost : optim::kInf);
     const bool better = best.z.size() == 0 || (o.ok() && (!best.ok() || o.cost < best.cost));
     if (better) {

@@ -240,19 +240,22 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   // Live progress over λ (thesis B Table 2.1): every homotopy step of every start is a point of
   // the run's history (iteration = steps so far over all starts, cost = the scaled cost (2.3) /
   // ρ²) and a stage "start k of n: lambda = ..."; a start begins where λ falls back to 0. A run
-  // without bilinear terms or with method "local" solves once per start and reports no steps.
+  // without bilinear terms or with method "local" solves once per start and reports λ = 1.
   int start = 0, steps = 0;
   double last_lambda = optim::kInf;
   o.on_step = [&](double lambda, double cost) {
     if (lambda <= last_lambda) ++start;
     last_lambda = lambda;
     const double done = (start - 1 + lambda) / o.starts;
+    const bool path = !complete && o.method == assign::AssignMethod::kHomotopy;
     control.Report(0.05 + 0.85 * done, "start " + std::to_string(start) + " of " + std::to_string(o.starts) +
-                                           ": homotopy lambda = " + Printf("%.3f", lambda) + ", cost " +
-                                           Printf("%.4g", cost));
+                                           (path ? ": homotopy lambda = " + Printf("%.3f", lambda) : std::string(": solved")) +
+                                           ", cost " + Printf("%.4g", cost));
     control.ReportIteration(++steps, cost, 0.0);
     return !control.Cancelled();
   };
+  // A cancel also ends a backend solve promptly (a feeder step takes hundreds of iterations).
+  o.solve.progress = [&](const optim::Progress&) { return !control.Cancelled(); };
   control.Report(0.05, complete ? "linear least squares (complete assignment)"
                       : o.method == assign::AssignMethod::kLocal ? "local solve" : "homotopy");
   const assign::AssignOutcome out = assign::SolveAssignment(spec, o);

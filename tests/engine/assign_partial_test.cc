@@ -3,7 +3,9 @@
 // the scaled lifted formulation checked against the residual computed from the matrices.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "assign/assignment_problem.h"
 #include "assign/assignment_report.h"
@@ -191,6 +193,31 @@ TEST(AssignPartial, DISABLED_IpoptReachesTheSameAssignment) {
   EXPECT_NEAR(rep.after[1].frequency_hz, 60.0, 0.01) << o.message;
   EXPECT_GT(rep.after[0].cosine, 0.9999);
   EXPECT_GT(rep.after[1].cosine, 0.9999);
+}
+
+// The plain local solve has no path over λ: it reports one point (λ = 1) per start, and a cancel
+// from that report ends the whole run as cancelled even though an earlier start had a result.
+TEST(AssignPartial, LocalSolveReportsEachStartAndCancels) {
+  const AssignmentSpec spec = FiveDofPartial();
+  AssignOptions o;
+  o.method = AssignMethod::kLocal;
+  o.starts = 3;
+  std::vector<double> lambdas;
+  o.on_step = [&](double lambda, double cost) {
+    lambdas.push_back(lambda);
+    EXPECT_TRUE(std::isfinite(cost));
+    return true;
+  };
+  const AssignOutcome all = SolveAssignment(spec, o);
+  ASSERT_TRUE(all.ok()) << all.message;
+  EXPECT_EQ(lambdas, std::vector<double>(3, 1.0));
+
+  int calls = 0;
+  o.on_step = [&](double, double) { return ++calls < 2; };  // cancel at the second start
+  const AssignOutcome cancelled = SolveAssignment(spec, o);
+  EXPECT_EQ(cancelled.status, optim::SolveStatus::kCancelled);
+  EXPECT_EQ(cancelled.best_start, 1);
+  EXPECT_NE(cancelled.message.find("cancelled during start 2 of 3"), std::string::npos) << cancelled.message;
 }
 
 }  // namespace
