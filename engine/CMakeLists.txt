@@ -7,7 +7,9 @@
 #   lti        → core         state-space models, frequency response, H∞, margins
 #   optim      → core         one mathematical program, its backends and drivers
 #   modal      → structure, lti, optim       eigenproblems, modal state-space models
-#   model      → modal        a project's structural model and its analysis (matrices, bases)
+#   mechanism  → core         flexible-link planar linkages: ERLS kinematics, frame elements,
+#                             M, C, K linearized at equilibrium (thesis B §5.2, §6.3)
+#   model      → modal, mechanism   a project's structural model and its analysis (matrices, bases)
 #   pdss       → model        parameter-dependent state-space models
 #   io         → model        project files (reading, writing, editing)
 #   cso        → pdss, optim  controller-structure optimization, Pareto fronts
@@ -42,7 +44,8 @@ ew_engine_domain(structure sparse)
 ew_engine_domain(lti core)
 ew_engine_domain(optim core)
 ew_engine_domain(modal structure lti optim)
-ew_engine_domain(model modal)
+ew_engine_domain(mechanism core)
+ew_engine_domain(model modal mechanism)
 ew_engine_domain(pdss model)
 ew_engine_domain(io model)
 ew_engine_domain(cso pdss optim)

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "mechanism/mechanism.h"
 #include "io/model_edits.h"
 #include "structure/structure_json.h"
 #include "study/study.h"
@@ -480,6 +481,8 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
     LumpedEditor();
   else if (kind == ModelKind::kBeam)
     BeamEditor();
+  else if (kind == ModelKind::kMechanism)
+    MechanismEditor();
   ImGui::End();
   apply_ = nullptr;
 }
@@ -1297,6 +1300,173 @@ void StructureEditor::BeamDrawing(ImVec2 size) {
   if (under >= 0) ImGui::SetTooltip("node %d at x = %.6g m", under, xn[under]);
   if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) selected_ = under;
   dl->PopClipRect();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mechanism (thesis B §5.2, §6.3)
+
+void StructureEditor::MechanismEditor() {
+  io::Json& mech = model_["mechanism"];
+  if (!mech.is_object()) mech = io::Json::object();
+  const std::string p = "model.mechanism";
+  const float form_w = std::max(420.0f, ImGui::GetContentRegionAvail().x * 0.5f);
+  const FormSplit split = SplitForm(form_w);
+  ImGui::BeginChild("##mechanism_form", split.form, false);
+  if (mech.contains("actuated") && mech["actuated"].is_array()) {
+    Section("Configuration");
+    for (size_t k = 0; k < mech["actuated"].size(); ++k) {
+      io::Json& a = mech["actuated"][k];
+      if (!a.is_object()) continue;
+      const std::string ap = Index(p + ".actuated", k) + ".angle_deg";
+      float deg = a.contains("angle_deg") && a["angle_deg"].is_number() ? a["angle_deg"].get<float>() : 0.0f;
+      ImGui::PushID((int)k);
+      ImGui::SetNextItemWidth(220);
+      const std::string label = "angle of " + Str(a, "link", "?") + " [deg]";
+      if (ImGui::SliderFloat(label.c_str(), &deg, -180.0f, 180.0f, "%.1f")) {
+        a["angle_deg"] = std::round((double)deg * 10.0) / 10.0;
+        Edited(false);
+      }
+      field_rects_[ap] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+      if (ImGui::IsItemDeactivatedAfterEdit()) Edited(true);
+      FieldError(ap);
+      ImGui::PopID();
+    }
+  }
+  if (mech.contains("links") && mech["links"].is_array()) {
+    Section("Links");
+    io::Json& links = mech["links"];
+    if (ImGui::BeginTable("##links", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+      ImGui::TableSetupColumn("link");
+      ImGui::TableSetupColumn("joints");
+      ImGui::TableSetupColumn("length [m]");
+      ImGui::TableSetupColumn("elements");
+      ImGui::TableHeadersRow();
+      for (size_t l = 0; l < links.size(); ++l) {
+        if (!links[l].is_object()) continue;
+        const std::string lp = Index(p + ".links", l);
+        ImGui::PushID((int)l);
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(Str(links[l], "name", "?").c_str());
+        ImGui::TableNextColumn();
+        const io::Json ends = Member(links[l], "joints");
+        ImGui::TextUnformatted(ends.is_array() && ends.size() == 2 && ends[0].is_string() && ends[1].is_string()
+                                   ? (ends[0].get<std::string>() + " - " + ends[1].get<std::string>()).c_str()
+                                   : "?");
+        ImGui::TableNextColumn();
+        Number("##length", lp + ".length", links[l], "length", 1.0, "%.6g", -FLT_MIN);
+        ImGui::TableNextColumn();
+        Integer("##elements", lp + ".elements", links[l], "elements", 1, 1);
+        ImGui::PopID();
+        FieldError(lp);
+      }
+      EndTable();
+    }
+  }
+  if (mech.contains("joints") && mech["joints"].is_array()) {
+    Section("Joints");
+    io::Json& joints = mech["joints"];
+    if (ImGui::BeginTable("##joints", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH)) {
+      ImGui::TableSetupColumn("joint");
+      ImGui::TableSetupColumn("kind");
+      ImGui::TableSetupColumn("mass [kg]");
+      ImGui::TableSetupColumn("inertia [kg m2]");
+      ImGui::TableHeadersRow();
+      for (size_t j = 0; j < joints.size(); ++j) {
+        if (!joints[j].is_object()) continue;
+        const std::string jp = Index(p + ".joints", j);
+        ImGui::PushID((int)j);
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(Str(joints[j], "name", "?").c_str());
+        ImGui::TableNextColumn();
+        const bool ground = joints[j].contains("ground") && joints[j]["ground"].is_boolean() && joints[j]["ground"].get<bool>();
+        ImGui::TextUnformatted(ground ? "ground" : "moving");
+        ImGui::TableNextColumn();
+        Number("##mass", jp + ".mass", joints[j], "mass", 0.0, "%.6g", -FLT_MIN);
+        ImGui::TableNextColumn();
+        Number("##inertia", jp + ".inertia", joints[j], "inertia", 0.0, "%.6g", -FLT_MIN);
+        ImGui::PopID();
+        FieldError(jp);
+      }
+      EndTable();
+    }
+  }
+  Section("Gravity and damping");
+  io::Json& grav = mech["gravity"];
+  bool on = grav.is_boolean() ? grav.get<bool>() : (grav.is_object() && grav.contains("enabled") && grav["enabled"].is_boolean() && grav["enabled"].get<bool>());
+  if (ImGui::Checkbox("gravity", &on)) {
+    if (grav.is_object()) grav["enabled"] = on;
+    else grav = on;
+    Edited(true);
+  }
+  io::Json& damping = mech["damping"];
+  if (!damping.is_object()) damping = io::Json::object();
+  Number("alpha [1/s]", p + ".damping.alpha", damping, "alpha", 0.0, "%.4g");
+  Number("beta [s]", p + ".damping.beta", damping, "beta", 0.0, "%.4g");
+  ModalSection();
+  ImGui::EndChild();
+  if (!split.stacked) ImGui::SameLine();
+  ImGui::BeginChild("##mechanism_drawing", ImVec2(0, 0), true);
+  MechanismDrawing(ImGui::GetContentRegionAvail());
+  ImGui::EndChild();
+}
+
+// The linkage where the closure equations put it at the slider's angle (the ERLS of the working
+// copy; nothing is drawn while the copy is invalid, the form says why).
+void StructureEditor::MechanismDrawing(ImVec2 size) {
+  mechanism::MechanismSpec spec;
+  mechanism::Configuration cfg;
+  std::string why;
+  try {
+    spec = mechanism::ParseMechanism(io::JsonReader(model_["mechanism"], "model.mechanism"));
+    Eigen::VectorXd q((long)spec.actuated.size());
+    for (size_t k = 0; k < spec.actuated.size(); ++k) q((long)k) = spec.actuated[k].angle;
+    cfg = mechanism::SolveConfiguration(spec, q);
+  } catch (const InputError& e) {
+    why = e.what();
+  }
+  if (!why.empty()) {
+    ImGui::TextWrapped("The linkage cannot be drawn: %s", why.c_str());
+    return;
+  }
+  ImGui::TextDisabled("Closure residual %.1e m; ground pivots grey, joint masses blue.", cfg.closure_residual);
+  const CanvasArea area = BeginCanvasArea("##mechanism_canvas");
+  ImDrawList* dl = area.dl;
+  const Eigen::Vector2d lo = cfg.P.colwise().minCoeff().transpose(), hi = cfg.P.colwise().maxCoeff().transpose();
+  const double ext = std::max(1e-9, (hi - lo).maxCoeff());
+  const Canvas c = Canvas::Fit(area.a, area.b, lo.x() - 0.1 * ext, hi.x() + 0.1 * ext, lo.y() - 0.15 * ext,
+                               hi.y() + 0.15 * ext, 10.0f);
+  drawing_ = c;
+  const float u = (float)std::clamp(0.03 * ext * c.scale, 6.0, 16.0);
+  auto at = [&](int j) { return c.P(cfg.P(j, 0), cfg.P(j, 1)); };
+  for (const auto& sp : spec.springs) Zigzag(dl, c.P(sp.anchor.x(), sp.anchor.y()), at(sp.joint), kSpring, u * 0.4f);
+  for (size_t j = 0; j < spec.joints.size(); ++j)  // the frame between ground pivots
+    for (size_t k = j + 1; k < spec.joints.size(); ++k)
+      if (spec.joints[j].ground && spec.joints[k].ground) dl->AddLine(at((int)j), at((int)k), IM_COL32(150, 150, 150, 255), 1.5f);
+  for (const auto& l : spec.links) dl->AddLine(at(l.a), at(l.b), kEdge, 4.0f);
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  int under = -1;
+  for (size_t j = 0; j < spec.joints.size(); ++j) {
+    const ImVec2 q = at((int)j);
+    if (spec.joints[j].ground) {
+      dl->AddTriangle(q, ImVec2(q.x - u * 0.7f, q.y + u * 1.2f), ImVec2(q.x + u * 0.7f, q.y + u * 1.2f), kEdge, 2.0f);
+      Ground(dl, ImVec2(q.x, q.y + u * 1.2f), u);
+    }
+    if (spec.joints[j].mass > 0) dl->AddCircleFilled(q, u * 0.5f, IM_COL32(90, 110, 150, 255));
+    dl->AddCircle(q, 4.0f, kEdge, 12, 1.5f);
+    dl->AddText(ImVec2(q.x + 5, q.y - 18), IM_COL32(60, 60, 60, 255), spec.joints[j].name.c_str());
+    if (area.hovered && std::hypot(mouse.x - q.x, mouse.y - q.y) < 9.0f) under = (int)j;
+  }
+  for (const auto& a : spec.actuated) {
+    const ImVec2 q = at(a.joint);
+    dl->PathArcTo(q, u * 1.4f, -0.3f, 1.6f, 16);
+    dl->PathStroke(kActuator, 0, 2.0f);
+  }
+  if (under >= 0)
+    ImGui::SetTooltip("joint %s at (%.4g, %.4g) m", spec.joints[under].name.c_str(), cfg.P(under, 0), cfg.P(under, 1));
+  dl->PopClipRect();
+  (void)size;
 }
 
 }  // namespace ew::ui

@@ -1,7 +1,8 @@
 // The structure editor: forms and drawings for the three structural model types (block with a
 // hole: parameters, live mesh preview, actuator and sensor picked by clicking a node; lumped
 // network: masses, springs, dampers, parameters, ground links, masses dragged in a drawing;
-// beam: elements, material, nodal masses, springs and supports).
+// beam: elements, material, nodal masses, springs and supports; mechanism: links, joints, the
+// actuated angle on a slider, gravity and damping, the linkage drawn where the closure puts it).
 //
 // It edits a working copy of the project's "model" object. Every change validates the model at
 // once (ew::ParseProject on the project's header with this model, no studies), and the
@@ -89,6 +90,8 @@ class StructureEditor {
   void LumpedDrawing(ImVec2 size);
   void BeamEditor();
   void BeamDrawing(ImVec2 size);
+  void MechanismEditor();
+  void MechanismDrawing(ImVec2 size);
 
   const io::Project* project_ = nullptr;  // this frame's
   const ApplyFn* apply_ = nullptr;

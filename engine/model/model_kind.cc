@@ -11,6 +11,7 @@ constexpr std::pair<ModelKind, const char*> kNames[] = {
     {ModelKind::kLumped, "lumped"},
     {ModelKind::kBeam, "beam"},
     {ModelKind::kBlockWithHole, "block_with_hole"},
+    {ModelKind::kMechanism, "mechanism"},
 };
 
 }  // namespace

@@ -16,9 +16,10 @@ enum class ModelKind {
   kLumped,         // "lumped": mass–spring–damper network (structure/lumped.h)
   kBeam,           // "beam": Euler–Bernoulli beam (structure/beam.h)
   kBlockWithHole,  // "block_with_hole": plane-strain block (structure/block_with_hole.h)
+  kMechanism,      // "mechanism": flexible-link planar linkage, ERLS linearized (mechanism/mechanism.h)
 };
 
-/// The name in project files: "statespace", "lumped", "beam", "block_with_hole".
+/// The name in project files: "statespace", "lumped", "beam", "block_with_hole", "mechanism".
 const char* ToString(ModelKind kind);
 /// The kind of a name of ToString; nullopt for any other string.
 std::optional<ModelKind> ParseModelKind(std::string_view name);

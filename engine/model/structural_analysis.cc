@@ -171,6 +171,39 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<modal::ModalSensor> sensors = s.modal.sensors;
   modal::ModalOptions solver = s.modal.solver;
+  if (s.kind == ModelKind::kMechanism) {
+    auto lin = std::make_shared<mechanism::LinearizedMechanism>(
+        mechanism::Linearize(std::get<mechanism::MechanismSpec>(s.spec)));
+    a.mass_kg = lin->total_mass;
+    a.free_dofs = lin->size();
+    a.matrices.K = lin->K.sparseView();
+    a.matrices.M = lin->M.sparseView();
+    a.matrices.C = lin->C.sparseView();
+    a.full_to_free = lin->full_to_free;
+    a.free_to_full = lin->free_to_full;
+    for (size_t i = 0; i < sensors.size(); ++i) sensors[i].dof = lin->full_to_free[sensors[i].dof];
+    a.actuators.clear();
+    for (long d : s.modal.actuator_dofs) a.actuators.push_back(lin->full_to_free[d]);  // −1: a zeroed dof
+    a.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    a.modes = modal::ComputeModes(lin->K, lin->M, solver);
+    a.poles = lin->Poles();
+    a.sensors = sensors;
+    const long n = lin->size();
+    const Eigen::MatrixXd L = lin->InputMatrix(s.modal.actuator_dofs);
+    const auto lu = lin->M.lu();
+    a.state_space.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    a.state_space.A.topRightCorner(n, n).setIdentity();
+    a.state_space.A.bottomLeftCorner(n, n) = -lu.solve(lin->K);
+    a.state_space.A.bottomRightCorner(n, n) = -lu.solve(lin->C);
+    a.state_space.B = Eigen::MatrixXd::Zero(2 * n, L.cols());
+    a.state_space.B.bottomRows(n) = lu.solve(L);
+    a.state_space.C = Eigen::MatrixXd::Zero((long)sensors.size(), 2 * n);
+    for (size_t i = 0; i < sensors.size(); ++i)
+      a.state_space.C((long)i, sensors[i].dof + (sensors[i].kind == modal::SensorKind::kVelocity ? n : 0)) = 1.0;
+    a.state_space.D = Eigen::MatrixXd::Zero((long)sensors.size(), L.cols());
+    a.mechanism = std::move(lin);
+    return a;
+  }
   if (s.kind == ModelKind::kLumped) {
     const auto& net = std::get<structure::LumpedNetwork>(s.spec);
     structure::LumpedMatrices lm = structure::AssembleLumped(net);

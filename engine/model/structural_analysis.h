@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 #include <complex>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,14 @@ struct StructuralAnalysis {
   /// element and its actuator and sensor nodes.
   std::vector<bool> block_solid;
   int block_actuator_node = -1, block_sensor_node = -1;
+
+  /// Mechanisms (thesis B §5.2): the linearized ERLS model (M, C, K, S, mesh, configuration) the
+  /// matrices above come from, and the poles of M z'' + C z' + K z = 0 (Rayleigh damping, gravity
+  /// and springs included; ascending |Im|). For a mechanism `matrices.C` is the (non-symmetric)
+  /// ERLS damping matrix, the state space is the physical first-order form
+  /// [0 I; −M⁻¹K −M⁻¹C] with B = [0; M⁻¹ [I; Sᵀ]] (actuators) and modes are those of (K, M).
+  std::shared_ptr<const mechanism::LinearizedMechanism> mechanism;
+  Eigen::VectorXcd poles;
 
   /// The index of parameter `name` in `parameters`, or −1.
   long FindParameter(const std::string& name) const;

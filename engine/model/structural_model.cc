@@ -54,7 +54,7 @@ StructuralModel ParseStructuralModel(const JsonReader& m) {
   StructuralModel s;
   JsonReader type = m.Required("type");
   s.kind = ReadModelKind(type);
-  if (s.kind == ModelKind::kStateSpace) type.Fail("a structural model type (lumped, beam, block_with_hole)");
+  if (s.kind == ModelKind::kStateSpace) type.Fail("a structural model type (lumped, beam, block_with_hole, mechanism)");
   const std::vector<std::string> common = {"type", "modal", "input_names", "output_names", "description"};
   auto keys = [&](const char* own) {
     std::vector<std::string> k = common;
@@ -67,12 +67,17 @@ StructuralModel ParseStructuralModel(const JsonReader& m) {
   } else if (s.kind == ModelKind::kBeam) {
     m.RejectUnknownKeys(keys("beam"));
     s.spec = structure::ParseBeam(m.Required("beam"));
+  } else if (s.kind == ModelKind::kMechanism) {
+    m.RejectUnknownKeys(keys("mechanism"));
+    s.spec = mechanism::ParseMechanism(m.Required("mechanism"));
   } else {
     m.RejectUnknownKeys(keys("block"));
     s.spec = structure::ParseBlockWithHole(m.Required("block"));
   }
   const bool block = s.kind == ModelKind::kBlockWithHole;
   JsonReader modal = m.Required("modal");
+  if (s.kind == ModelKind::kMechanism && modal.Has("damping"))
+    modal.Required("damping").FailMessage("a mechanism is damped by Rayleigh alpha, beta (model.mechanism.damping), not modal ratios");
   s.modal = ParseModalSetup(modal, block);
   // Dof numbers are checked against the model's size now (cheap), so a bad dof fails at open.
   if (s.kind == ModelKind::kLumped) {
@@ -93,6 +98,19 @@ StructuralModel ParseStructuralModel(const JsonReader& m) {
     for (size_t i = 0; i < s.modal.sensors.size(); ++i)
       if (s.modal.sensors[i].dof >= n)
         modal.Required("sensors").At(i).Required("dof").Fail("a dof in [0, " + std::to_string(n - 1) + "] (2 per node: w, theta)");
+  } else if (s.kind == ModelKind::kMechanism) {
+    // Full dofs (mechanism/mechanism.h): nodal dofs, then q. Cheap to rebuild here (tiny meshes).
+    const mechanism::LinearizedMechanism lin = mechanism::Linearize(std::get<mechanism::MechanismSpec>(s.spec));
+    const long n = (long)lin.full_names.size();
+    auto check = [&](const JsonReader& v, long d, bool sensor) {
+      if (d >= n) v.Fail("a dof in [0, " + std::to_string(n - 1) + "] (" + lin.full_names.front() + " ... " + lin.full_names.back() + ")");
+      if (sensor && lin.full_to_free[d] < 0) v.Fail("a model coordinate (not fixed or zeroed), not " + lin.full_names[d]);
+      if (!sensor && lin.full_to_free[d] < 0 && lin.S.row(d).isZero(0.0)) v.Fail("a dof that moves, not " + lin.full_names[d]);
+    };
+    for (size_t i = 0; i < s.modal.actuator_dofs.size(); ++i)
+      check(modal.Required("actuators").At(i), s.modal.actuator_dofs[i], false);
+    for (size_t i = 0; i < s.modal.sensors.size(); ++i)
+      check(modal.Required("sensors").At(i).Required("dof"), s.modal.sensors[i].dof, true);
   }
   return s;
 }

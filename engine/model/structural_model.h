@@ -1,4 +1,4 @@
-// Structural models of a project (kinds lumped, beam, block_with_hole) as read from the file:
+// Structural models of a project (kinds lumped, beam, block_with_hole, mechanism) as read from the file:
 // the structure and how it is reduced to modes. Parsing only validates; the (possibly expensive)
 // assembly and eigen-solve happen in AnalyzeStructure (model/structural_analysis.h).
 #pragma once
@@ -11,6 +11,7 @@
 #include "core/json_reader.h"
 #include "model/model_kind.h"
 #include "modal/modal_analysis.h"
+#include "mechanism/mechanism.h"
 #include "modal/modal_state_space.h"
 #include "structure/beam.h"
 #include "structure/block_with_hole.h"
@@ -28,7 +29,9 @@ struct ModalSetup {
 
 struct StructuralModel {
   ModelKind kind = ModelKind::kLumped;  // never kStateSpace
-  std::variant<structure::LumpedNetwork, structure::BeamModel, structure::BlockWithHoleSpec> spec;
+  std::variant<structure::LumpedNetwork, structure::BeamModel, structure::BlockWithHoleSpec,
+               mechanism::MechanismSpec>
+      spec;
   ModalSetup modal;
 };
 

@@ -1,6 +1,7 @@
 // Study "modal": mass, eigenfrequencies and residuals of a structural model (thesis A ch. 3, 6;
 // thesis B §4.3, §7.4), with the modal state-space model it implies.
 #include <cmath>
+#include <complex>
 
 #include "study/mode_shapes.h"
 #include "study/registry.h"
@@ -34,6 +35,26 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   for (long i = 0; i < m.omega.size(); ++i)
     t.rows.push_back({i + 1, m.omega(i), m.omega(i) / (2 * M_PI), m.relative_residuals(i)});
   r.tables.emplace_back("modes", std::move(t));
+  if (a.poles.size() > 0) {  // models with a physical damping matrix that keep their poles (mechanisms)
+    Table pt;
+    pt.columns = {"pole", "real_1_s", "imag_rad_s", "magnitude_rad_s", "damping_ratio"};
+    int k = 0;
+    for (long i = 0; i < a.poles.size(); ++i) {
+      const std::complex<double> z = a.poles(i);
+      if (z.imag() < 0) continue;
+      ++k;
+      r.Set("pole_" + std::to_string(k) + "_re", z.real());
+      r.Set("pole_" + std::to_string(k) + "_im", z.imag());
+      const double mag = std::abs(z);
+      pt.rows.push_back({(double)k, z.real(), z.imag(), mag, mag > 0 ? -z.real() / mag : 0.0});
+    }
+    r.tables.emplace_back("poles", std::move(pt));
+  }
+  if (a.mechanism) {
+    r.Set("closure_residual", a.mechanism->closure_residual);
+    for (long k = 0; k < a.mechanism->static_torque.size(); ++k)
+      r.Set("static_torque_" + std::to_string(k + 1), a.mechanism->static_torque(k));
+  }
 
   Figure fig;
   fig.name = "frequencies";

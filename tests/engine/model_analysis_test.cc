@@ -178,10 +178,11 @@ TEST(ModelAnalysis, ReceptanceRejectsDofsOutOfRange) {
 }
 
 TEST(ModelKind, NamesRoundTrip) {
-  for (ModelKind k : {ModelKind::kStateSpace, ModelKind::kLumped, ModelKind::kBeam, ModelKind::kBlockWithHole})
+  for (ModelKind k : {ModelKind::kStateSpace, ModelKind::kLumped, ModelKind::kBeam, ModelKind::kBlockWithHole,
+                     ModelKind::kMechanism})
     EXPECT_EQ(ParseModelKind(ToString(k)), k);
   EXPECT_EQ(ParseModelKind("lumped "), std::nullopt);
-  EXPECT_EQ(ModelKindNames(), (std::vector<std::string>{"statespace", "lumped", "beam", "block_with_hole"}));
+  EXPECT_EQ(ModelKindNames(), (std::vector<std::string>{"statespace", "lumped", "beam", "block_with_hole", "mechanism"}));
 }
 
 }  // namespace
