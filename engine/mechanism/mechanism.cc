@@ -357,7 +357,7 @@ Configuration SolveConfiguration(const MechanismSpec& s, const Eigen::VectorXd& 
     throw InputError(path, "the closure equations are not finite at this geometry (positions or lengths too large)");
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
   const Eigen::VectorXd sv = svd.singularValues();
-  if (sv.size() == 0 || sv(sv.size() - 1) < 1e-9 * sv(0))
+  if (sv.size() == 0 || sv(sv.size() - 1) < 1e-7 * sv(0))
     throw InputError(path, "the configuration is singular (the closure Jacobian has rank < " + std::to_string(cl.n) +
                                ": two links are aligned, a dead point of the linkage)");
   // Residual as distances: |‖P_a − P_b‖ − L| and the actuated ends' offsets.

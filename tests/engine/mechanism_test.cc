@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/input_error.h"
@@ -242,7 +243,9 @@ TEST(MechanismInput, InfeasibleGeometryAndSingularChoicesAreRefusedWithThePath) 
   EXPECT_NE(away.find("model.mechanism.joints[2]: the linkage cannot close at joint C: |BD| = 0.992 m"), std::string::npos) << away;
   // The dead point (coupler and follower aligned): singular or just unable to close.
   const double dead = std::acos((0.36 * 0.36 + 0.632 * 0.632 - 0.925 * 0.925) / (2 * 0.36 * 0.632)) * 180 / M_PI;
-  const std::string dp = ErrorOf([&] { Parse(FourBarJson(std::to_string(dead))); });
+  char dead_text[32];
+  std::snprintf(dead_text, sizeof dead_text, "%.17g", dead);
+  const std::string dp = ErrorOf([&] { Parse(FourBarJson(dead_text)); });
   EXPECT_TRUE(dp.find("singular") != std::string::npos || dp.find("cannot close") != std::string::npos) << dp;
   // Zeroing B.x with the crank horizontal: S_0 = ∂x_B/∂q = 0, [I S] singular (eq. (5.7)).
   const std::string bx = ErrorOf([] { Parse(FourBarJson("0", "B.x")); });
