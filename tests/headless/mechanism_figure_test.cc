@@ -39,10 +39,19 @@ TEST(HeadlessMechanism, FourBarModeShapesDrawTheLinkageAtEquilibriumAndDeformed)
   const Eigen::Vector2d c = lin.config.P.row(2).transpose();
   for (size_t k = 0; k < img.plots.size(); ++k) {
     const plot::PlotInfo& pi = img.plots[k];
-    // The undeformed linkage: red at the middle of the crank AB, the coupler BC and the follower DC.
-    EXPECT_TRUE(ReddishNear(img, pi.DataToPixel(0.18, 0.0), 3)) << k;
-    EXPECT_TRUE(ReddishNear(img, pi.DataToPixel(0.5 * (c.x() + 0.36), 0.5 * c.y()), 3)) << k;
-    EXPECT_TRUE(ReddishNear(img, pi.DataToPixel(0.5 * (c.x() + 0.632), 0.5 * c.y()), 3)) << k;
+    // The undeformed linkage at the middle of the crank AB, the coupler BC and the follower DC:
+    // red, or covered by the blue deformed shape where a mode hardly moves that link; in the
+    // rigid-body panel every link moves, so the red is visible at all three.
+    for (const ImVec2 at : {pi.DataToPixel(0.18, 0.0), pi.DataToPixel(0.5 * (c.x() + 0.36), 0.5 * c.y()),
+                            pi.DataToPixel(0.5 * (c.x() + 0.632), 0.5 * c.y())}) {
+      if (k == 0) EXPECT_TRUE(ReddishNear(img, at, 3));
+      bool blue_near = false;
+      for (int dy = -3; dy <= 3; ++dy)
+        for (int dx = -3; dx <= 3; ++dx)
+          blue_near |= test::NearColor(test::PixelAt(img, (int)std::lround(at.x) + dx, (int)std::lround(at.y) + dy),
+                                       test::Rgb{31, 119, 180}, 60);
+      EXPECT_TRUE(k == 0 || ReddishNear(img, at, 3) || blue_near) << k;
+    }
     // Blue deformed pixels in every panel.
     int blue = 0;
     for (int y = (int)pi.area_min.y; y < (int)pi.area_max.y; ++y)
