@@ -159,7 +159,11 @@ double PotentialEnergy(const MechanismSpec& spec, const Eigen::VectorXd& q);
 /// Reads the "mechanism" object of a model (docs/schema.md). Throws InputError naming the path.
 MechanismSpec ParseMechanism(const JsonReader& in);
 
-/// The four-bar of thesis B Table 6.1 with the assumptions of docs/validation_notes/fourbar.md:
+/// The four-bar of thesis B Table 6.1 with the assumptions of docs/validation_notes/fourbar.md.
+/// What the receptance pole placement (issue 18) uses:
+///   const LinearizedMechanism lin = Linearize(FourBarTable61());   // lin.M, lin.C, lin.K (16 × 16)
+///   const Eigen::MatrixXd b = lin.InputMatrix({lin.FullDof("q:crank")});  // motor torque: e_q
+/// Geometry:
 /// frame AD horizontal (A at the origin, D at (0.632, 0)), crank horizontal towards D, C above
 /// the frame, elements 1 / 2 / 2 on crank / coupler / follower (N = 16), J = 1.1102e-10 m⁴
 /// (`J` overrides), gravity on, Rayleigh α, β of Table 6.1.
