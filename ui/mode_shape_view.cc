@@ -124,7 +124,7 @@ void ModeShapeView::Draw(const io::Project* project, bool* open, const ViewPlace
     return;
   }
   if (!project || !project->model.IsStructural()) {
-    ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam or block_with_hole): no mode shapes."
+    ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam, block_with_hole or mechanism): no mode shapes."
                                 : "No project open.");
     ImGui::End();
     return;

@@ -465,7 +465,7 @@ void StructureEditor::Draw(const io::Project* project, bool* open, const ViewPla
   message_shown_ = false;
   hint_.clear();
   if (!project || !project->model.IsStructural()) {
-    ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam or block_with_hole): edit it in the "
+    ImGui::TextDisabled(project ? "The model is not a structure (lumped, beam, block_with_hole or mechanism): edit it in the "
                                   "Project panel's JSON editor."
                                 : "No project open.");
     have_model_ = false;

@@ -14,7 +14,7 @@ StudyResult Run(const io::Project& p, const StudySpec& spec, const RunControl& c
   StudyResult r;
   if (!p.model.IsStructural()) {
     r.status = StudyStatus::kError;
-    r.message = "study type \"modal\" needs a structural model (lumped, beam or block_with_hole), got \"" +
+    r.message = "study type \"modal\" needs a structural model (lumped, beam, block_with_hole or mechanism), got \"" +
                 std::string(ToString(p.model.kind)) + "\"";
     return r;
   }
@@ -95,7 +95,7 @@ StudyType ModalStudyType() {
   t.settings_keys = {};
   t.validate = [](const io::Project& p, const io::JsonReader& s) {
     if (!p.model.IsStructural())
-      throw InputError(s.path(), "a project whose model is structural (lumped, beam, block_with_hole) for a modal study",
+      throw InputError(s.path(), "a project whose model is structural (lumped, beam, block_with_hole, mechanism) for a modal study",
                        "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   };
   t.run = Run;
