@@ -322,7 +322,8 @@ Configuration SolveConfiguration(const MechanismSpec& s, const Eigen::VectorXd& 
         throw InputError(path + ".joints[" + std::to_string(j) + "]",
                          "the linkage cannot close at joint " + n + ": |" + a + b + "| = " + Num(d) + " m, but |" + a +
                              n + "| = " + Num(r1) + " m and |" + n + b + "| = " + Num(r2) +
-                             " m need |" + Num(std::abs(r1 - r2)) + "| <= |" + a + b + "| <= " + Num(r1 + r2) + " m");
+                             " m need " + Num(std::abs(r1 - r2)) + " m <= |" + a + b + "| <= " + Num(r1 + r2) +
+                             " m (at the actuated angles given)");
       const Eigen::Vector2d u = (p2 - p1) / d, nrm(-u.y(), u.x());
       const double along = (r1 * r1 - r2 * r2 + d * d) / (2 * d);
       const double h = std::sqrt(std::max(r1 * r1 - along * along, 0.0));
