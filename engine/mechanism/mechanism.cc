@@ -84,13 +84,6 @@ void Residual(const MechanismSpec& s, const Closure& c, const Eigen::MatrixXd& P
   }
 }
 
-Eigen::VectorXd Unknowns(const Closure& c, const Eigen::MatrixXd& P) {
-  Eigen::VectorXd x(c.n);
-  for (size_t j = 0; j < c.var.size(); ++j)
-    if (c.var[j] >= 0) x.segment<2>(c.var[j]) = P.row(j).transpose();
-  return x;
-}
-
 // The rate (per unit of the unknowns' rate) of joint j from a vector of unknown rates.
 Eigen::Vector2d JointRate(const Closure& c, const Eigen::VectorXd& x, int j) {
   return c.var[j] >= 0 ? Eigen::Vector2d(x.segment<2>(c.var[j])) : Eigen::Vector2d::Zero();
