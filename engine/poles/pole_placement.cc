@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <cstdlib>
-#include <iostream>
 
 #include "core/input_error.h"
 #include "optim/problem.h"
@@ -271,27 +269,60 @@ PlacementResult PlacePoles(const SecondOrderSystem& sys, const CVec& targets,
     VectorXd khat = VectorXd::Zero(nf);
     if (!region.parts.empty()) {
       // Balance Â (D⁻¹ÂD), scale l by σ, the region LMIs by 1/ω0.
+      // Similarity G of the reduced system for the SDP: the real modal basis of Â (columns
+      // Re v, Im v of its unit eigenvectors, after balancing) when it is well conditioned,
+      // otherwise the balancing alone. Then Â_G = G⁻¹ÂG is nearly normal, X ⪰ I is a sensible
+      // normalization, and k̂ = G⁻ᵀ k̂_G.
       const VectorXd d = BalancingScaling(Ahat);
-      const MatrixXd Ab = d.cwiseInverse().asDiagonal() * Ahat * d.asDiagonal();
-      const double sigma = std::max(1.0, k0.norm());
-      const VectorXd Bb = sigma * (d.cwiseInverse().asDiagonal() * Bhat);
+      MatrixXd G = d.asDiagonal();
+      {
+        const MatrixXd Abal = d.cwiseInverse().asDiagonal() * Ahat * d.asDiagonal();
+        Eigen::EigenSolver<MatrixXd> es(Abal, true);
+        if (es.info() == Eigen::Success) {
+          MatrixXd Gm(nf, nf);
+          for (int i = 0; i < nf; ++i) {
+            const Eigen::VectorXcd v = es.eigenvectors().col(i).normalized();
+            const Complex lam = es.eigenvalues()(i);
+            if (std::abs(lam.imag()) <= 1e-12 * std::max(1.0, std::abs(lam))) {
+              Gm.col(i) = v.real().normalized();
+            } else if (lam.imag() > 0) {
+              Gm.col(i) = v.real();
+              Gm.col(i + 1 < nf ? i + 1 : i) = v.imag();
+            }
+          }
+          Eigen::JacobiSVD<MatrixXd> gs(Gm);
+          const VectorXd gsv = gs.singularValues();
+          // Eigen stores each conjugate pair adjacently (+ then −), which the loop assumes.
+          if (gsv(nf - 1) > 1e-8 * gsv(0)) G = d.asDiagonal() * Gm;
+        }
+      }
+      Eigen::PartialPivLU<MatrixXd> Glu(G);
+      const MatrixXd Ab = Glu.solve(Ahat * G);
+      // l is solved for as l/σ. The optimum does not depend on σ but CSDP's success does
+      // (it reports infeasible or stalls for a σ too small): try σ = max(1, ‖k0‖)·100^j,
+      // j = 0..3, and keep the first solved one; sdp_iterations counts all attempts.
+      const double sigma0 = std::max(1.0, k0.norm());
+      double sigma = sigma0;
+      std::vector<std::pair<int, int>> xij;
+      int lvar = 0, total_iterations = 0;
+      optim::Result r;
+      for (int attempt = 0; attempt < 4; ++attempt) {
+        sigma = sigma0 * std::pow(100.0, attempt);
+      xij.clear();
+      res.sdp_blocks.clear();
+      const VectorXd Bb = sigma * Glu.solve(Bhat);
       double omega0 = 1.0;
       {
         Eigen::EigenSolver<MatrixXd> e(Ab, false);
         for (int i = 0; i < nf; ++i) omega0 = std::max(omega0, std::abs(e.eigenvalues()(i)));
       }
-      if (std::getenv("EW_POLES_DEBUG")) {
-        std::cerr << "Ab=\n" << Ab << "\nBb=" << Bb.transpose() << "\nomega0=" << omega0 << " sigma=" << sigma
-                  << "\neig(Ahat)=" << BalancedEigenvalues(Ahat).transpose() << "\nk0=" << k0.transpose() << "\n";
-      }
       optim::Problem prob;
-      std::vector<std::pair<int, int>> xij;
       for (int i = 0; i < nf; ++i)
         for (int j = i; j < nf; ++j) {
           prob.AddVariable("X[" + std::to_string(i) + "," + std::to_string(j) + "]");
           xij.emplace_back(i, j);
         }
-      const int lvar = prob.AddVariables("l", nf);
+      lvar = prob.AddVariables("l", nf);
       const int tau = prob.AddVariable("tau");
       auto E = [&](int i, int j) {
         MatrixXd m = MatrixXd::Zero(nf, nf);
@@ -365,14 +396,18 @@ PlacementResult PlacePoles(const SecondOrderSystem& sys, const CVec& targets,
       if (!solver) return fail("unknown SDP solver '" + options.solver + "'");
       if (!solver->available()) return fail(solver->unavailable_reason());
       VectorXd x0 = VectorXd::Zero(prob.num_variables());
-      const optim::Result r = solver->Solve(prob, x0);
+      r = solver->Solve(prob, x0);
+      total_iterations += r.iterations;
+      res.sdp_sigma = sigma;
+      if (r.ok()) break;
+      }
       res.sdp_status = std::string(optim::ToString(r.status)) +
                        (r.backend_message.empty() ? "" : " (" + r.backend_message + ")");
-      res.sdp_iterations = r.iterations;
+      res.sdp_iterations = total_iterations;
       res.sdp_seconds = r.wall_seconds;
       if (!r.ok())
         return fail("the LMI problem (6.17)-(6.18) has no solution with X >= I for the region " +
-                    region.Describe() + " (margin " + Num(res.margin_used) + "): " + solver->name() +
+                    region.Describe() + " (margin " + Num(res.margin_used) + "): " + options.solver +
                     " " + res.sdp_status + "; the free poles cannot be placed there");
       MatrixXd X(nf, nf);
       for (size_t v = 0; v < xij.size(); ++v) {
@@ -382,7 +417,7 @@ PlacementResult PlacePoles(const SecondOrderSystem& sys, const CVec& targets,
       const VectorXd l = r.x.segment(lvar, nf);
       // Balanced, scaled coordinates: k̂_bᵀ = σ l X⁻¹ and k̂ᵀ = k̂_bᵀ D⁻¹.
       const VectorXd khat_b = sigma * X.llt().solve(l);
-      khat = d.cwiseInverse().asDiagonal() * khat_b;
+      khat = G.transpose().partialPivLu().solve(khat_b);
     }
     k = k0 + V * khat;
     const MatrixXd Ared = Ahat - Bhat * khat.transpose();

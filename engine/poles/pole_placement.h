@@ -20,9 +20,12 @@
 //    part's R becomes R + (margin / margin_scale) I, so the free poles end at least `margin` from
 //    the boundary (the minimum-norm solution otherwise puts them on it). The SDP is
 //      minimize τ  s.t.  X − I ⪰ 0,  −F_k(X, l)/ω0 ⪰ 0 for each part k,  [τ l; lᵀ I] ⪰ 0,
-//    with ω0 = max(1, max |λ(Â)|) (a uniform scaling of an LMI, which changes nothing) and, for
-//    conditioning, l scaled by σ = max(1, ‖k0‖) and Â balanced by a diagonal similarity D
-//    (then ‖l‖ is measured in the balanced coordinates; the free poles do not change).
+//    with ω0 = max(1, max |λ(Â)|) (a uniform scaling of an LMI, which changes nothing). For
+//    conditioning: V is orthonormal in the mass- and frequency-scaled state (pole_placement.cc);
+//    the SDP sees Â in a similarity G (its real modal basis when well conditioned, else
+//    diagonal balancing), so ‖l‖ is measured in those coordinates; l enters as l/σ with σ
+//    retried over max(1, ‖k0‖)·100^j, j = 0..3 (CSDP fails for too small a σ, the optimum
+//    does not depend on it). None of these changes the free poles a given k̂ produces.
 // 5. Asymmetric C, K: we do not use the asymmetric extension (6.21)–(6.23). Step 2 factors the
 //    full (possibly non-symmetric) P(μ) directly, and the invariance argument of step 3 needs no
 //    symmetry: t_i = H(μ_i)b gives a closed-loop eigenvector {μ_i t_i; t_i} for any M, C, K
@@ -86,6 +89,7 @@ struct PlacementResult {
   int sdp_variables = 0;
   std::vector<int> sdp_blocks;
   double sdp_seconds = 0.0;
+  double sdp_sigma = 0.0;  // the scaling of l that CSDP solved with
 };
 
 /// Open-loop poles (eigenvalues of the balanced state matrix of M q̈ + C q̇ + K q = 0).
