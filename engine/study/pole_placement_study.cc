@@ -1,0 +1,284 @@
+// Study "pole_placement": receptance partial pole placement with the free poles in an LMI region
+// (thesis B ch. 6) on the project's structural model (lumped or beam: its M, C, K on the free
+// dofs), the input b given as a vector or a dof. The method and its documented choices
+// (normalization X ⪰ I, margin, no asymmetric extension) are in engine/poles/pole_placement.h.
+// Results: Table 6.2's layout (open loop, desired, closed loop, residual), the gains, the
+// open-loop M, C, K, b in SI units (so another tool can check the placement) and the pole map
+// (figure 6.4) with the region shaded.
+#include <algorithm>
+#include <cmath>
+
+#include "poles/pole_placement.h"
+#include "study/registry.h"
+
+namespace ew {
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using Complex = std::complex<double>;
+
+const SettingsSchema& Schema() {
+  static const SettingsSchema schema = [] {
+    SettingsSchema s;
+    s.Add("targets", SettingKind::kCustom).Required()
+        .Type("array of [re, im] (rad/s), self-conjugate")
+        .Doc("the poles assigned exactly; each non-real pole needs its conjugate in the list")
+        .Ref("thesis B eq. (6.3)-(6.7)");
+    s.Add("b", SettingKind::kNumbers).DefaultText("none (then input_dof)")
+        .Doc("input distribution vector on the free dofs (N entries)").Ref("thesis B eq. (6.1)");
+    s.Add("input_dof", SettingKind::kInteger).Range(0, 1e9).DefaultText("none (then b)")
+        .Doc("free dof (from 0) the single force acts on: b = e_dof");
+    s.Add("region", SettingKind::kCustom).DefaultText("none (the minimum-norm gain, free poles unconstrained)")
+        .Type("array of {type: half_plane, alpha} | {type: sector, zeta_min} | {type: disk, center, radius} | "
+              "{type: strip, omega} | {type: custom, R, S}")
+        .Doc("the LMI region of the free poles, the intersection of the parts: Re z < -alpha; damping ratio "
+             "> zeta_min; |z - center| < radius; |Im z| < omega; R + zS + conj(z)S' < 0")
+        .Ref("thesis B eq. (6.9), (6.24)");
+    s.Add("margin", SettingKind::kNonNegative).Default(0.0).Unit("rad/s")
+        .Doc("distance each free pole keeps from the region boundary (0: 1e-4 x the largest open-loop |pole|)");
+    s.Add("rayleigh", SettingKind::kNumbers).DefaultText("none")
+        .Doc("[alpha, beta]: adds alpha M + beta K to the model's damping matrix");
+    return s;
+  }();
+  return schema;
+}
+
+struct Setup {
+  poles::SecondOrderSystem sys;
+  poles::CVec targets;
+  poles::RegionSpec region;
+  poles::PlacementOptions options;
+};
+
+Setup Build(const io::Project& p, const io::JsonReader& s) {
+  if (!p.model.IsStructural())
+    throw InputError(s.path(), "a structural (lumped or beam) model for a pole_placement study",
+                     "model type \"" + std::string(ToString(p.model.kind)) + "\"");
+  s.RejectUnknownKeys({"targets", "b", "input_dof", "region", "margin", "rayleigh"});
+  const model::StructuralAnalysis& a = p.model.Analysis();
+  Setup out;
+  out.sys.M = MatrixXd(a.matrices.M);
+  out.sys.K = MatrixXd(a.matrices.K);
+  const long n = out.sys.M.rows();
+  out.sys.C = a.matrices.C.size() == 0 ? MatrixXd::Zero(n, n) : MatrixXd(a.matrices.C);
+  if (s.Has("rayleigh")) {
+    const VectorXd ab = s.Required("rayleigh").Vector(2);
+    out.sys.C += ab[0] * out.sys.M + ab[1] * out.sys.K;
+  }
+  if (s.Has("b") == s.Has("input_dof")) s.Fail("exactly one of \"b\" and \"input_dof\"");
+  if (s.Has("b")) {
+    out.sys.b = s.Required("b").Vector(n);
+  } else {
+    const io::JsonReader d = s.Required("input_dof");
+    const long j = static_cast<long>(d.NumberInRange(0, static_cast<double>(n - 1)));
+    if (static_cast<double>(j) != d.Number()) d.Fail("an integer dof index");
+    out.sys.b = VectorXd::Zero(n);
+    out.sys.b[j] = 1.0;
+  }
+  const io::JsonReader t = s.Required("targets");
+  if (t.ArraySize() == 0) t.Fail("at least one target pole");
+  out.targets.resize(static_cast<long>(t.ArraySize()));
+  for (size_t i = 0; i < t.ArraySize(); ++i) {
+    const VectorXd z = t.At(i).Vector(2);
+    out.targets[static_cast<long>(i)] = Complex(z[0], z[1]);
+  }
+  if (s.Has("region")) {
+    const io::JsonReader r = s.Required("region");
+    for (size_t i = 0; i < r.ArraySize(); ++i) {
+      const io::JsonReader q = r.At(i);
+      const std::string type = q.Required("type").OneOf({"half_plane", "sector", "disk", "strip", "custom"});
+      if (type == "half_plane") {
+        q.RejectUnknownKeys({"type", "alpha"});
+        out.region.parts.push_back(poles::LmiRegion::HalfPlane(q.Required("alpha").Number()));
+      } else if (type == "sector") {
+        q.RejectUnknownKeys({"type", "zeta_min"});
+        out.region.parts.push_back(poles::LmiRegion::Sector(q.Required("zeta_min").NumberInRange(0.0, 0.999)));
+      } else if (type == "disk") {
+        q.RejectUnknownKeys({"type", "center", "radius"});
+        out.region.parts.push_back(
+            poles::LmiRegion::Disk(q.Required("center").Number(), q.Required("radius").PositiveNumber()));
+      } else if (type == "strip") {
+        q.RejectUnknownKeys({"type", "omega"});
+        out.region.parts.push_back(poles::LmiRegion::Strip(q.Required("omega").PositiveNumber()));
+      } else {
+        q.RejectUnknownKeys({"type", "R", "S"});
+        out.region.parts.push_back(
+            poles::LmiRegion::Custom(q.Required("R").Matrix(), q.Required("S").Matrix(), q.path()));
+      }
+    }
+  }
+  out.options.margin = s.Has("margin") ? s.Required("margin").NonNegativeNumber() : 0.0;
+  out.sys.Validate(s.path());
+  if (out.targets.size() > 2 * n)
+    t.Fail("at most 2N = " + std::to_string(2 * n) + " poles");
+  return out;
+}
+
+Table MatrixTable(const MatrixXd& A) {
+  Table t;
+  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
+  for (long i = 0; i < A.rows(); ++i) {
+    std::vector<io::Json> row;
+    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Table VectorTable(const VectorXd& v, const char* name) {
+  Table t;
+  t.columns = {"dof", name};
+  for (long i = 0; i < v.size(); ++i) t.rows.push_back({static_cast<double>(i), v[i]});
+  return t;
+}
+
+// The y-interval of the region at abscissa x (empty: lo > hi); custom parts are not shaded.
+std::pair<double, double> RegionSlice(const poles::RegionSpec& region, double x, double ymax) {
+  double lo = -ymax, hi = ymax;
+  for (const auto& part : region.parts) {
+    if (part.name == "half_plane") {
+      if (!(x < -0.5 * part.R(0, 0))) return {1, -1};
+    } else if (part.name == "sector") {
+      const double sphi = part.S(0, 0), cphi = part.S(1, 0);
+      if (!(x < 0)) return {1, -1};
+      const double w = -x * sphi / cphi;
+      lo = std::max(lo, -w);
+      hi = std::min(hi, w);
+    } else if (part.name == "strip") {
+      const double w = -0.5 * part.R(0, 0);
+      lo = std::max(lo, -w);
+      hi = std::min(hi, w);
+    } else if (part.name == "disk") {
+      const double r = -part.R(0, 0), c = -part.R(0, 1);
+      const double h = r * r - (x - c) * (x - c);
+      if (h <= 0) return {1, -1};
+      lo = std::max(lo, -std::sqrt(h));
+      hi = std::min(hi, std::sqrt(h));
+    }
+  }
+  return {lo, hi};
+}
+
+Figure PoleMap(const poles::PlacementResult& res, const poles::RegionSpec& region) {
+  Figure f;
+  f.name = "pole_map";
+  f.title = "Open-loop, desired and closed-loop poles (thesis B figure 6.4)";
+  Panel panel;
+  panel.x_label = "Re [rad/s]";
+  panel.y_label = "Im [rad/s]";
+  auto series = [](const poles::CVec& z, const char* label, MarkerShape m, int color) {
+    Series s;
+    s.label = label;
+    s.kind = SeriesKind::kMarkers;
+    s.marker = m;
+    s.color = color;
+    for (long i = 0; i < z.size(); ++i) s.x.push_back(z[i].real()), s.y.push_back(z[i].imag());
+    return s;
+  };
+  double xmin = 0, xmax = 0, ymax = 1;
+  for (const poles::CVec* z : {&res.open_loop, &res.desired, &res.closed_loop})
+    for (long i = 0; i < z->size(); ++i) {
+      xmin = std::min(xmin, (*z)[i].real());
+      xmax = std::max(xmax, (*z)[i].real());
+      ymax = std::max(ymax, std::abs((*z)[i].imag()));
+    }
+  const double span = std::max(xmax - xmin, 1e-3 * ymax);
+  xmin -= 0.1 * span;
+  xmax += 0.1 * span;
+  ymax *= 1.1;
+  if (!region.parts.empty()) {
+    ShadedRegion sh;
+    sh.label = "region " + region.Describe();
+    sh.color = 2;
+    const int steps = 400;
+    for (int i = 0; i <= steps; ++i) {
+      const double x = xmin + (xmax - xmin) * i / steps;
+      auto [lo, hi] = RegionSlice(region, x, ymax);
+      if (lo > hi) lo = hi = 0.0;
+      sh.x.push_back(x);
+      sh.y_low.push_back(lo);
+      sh.y_high.push_back(hi);
+    }
+    panel.regions.push_back(std::move(sh));
+  }
+  panel.series.push_back(series(res.open_loop, "open loop", MarkerShape::kCross, 0));
+  panel.series.push_back(series(res.desired, "desired", MarkerShape::kCircle, 1));
+  panel.series.push_back(series(res.closed_loop, "closed loop", MarkerShape::kDiamond, 3));
+  panel.x_limits = std::make_pair(xmin, xmax);
+  panel.y_limits = std::make_pair(-ymax, ymax);
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
+StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& control) {
+  StudyResult r;
+  const io::JsonReader s(study.settings, study.path + ".settings");
+  control.Report(0.05, "matrices and receptances");
+  const Setup setup = Build(p, s);
+  control.Report(0.2, "receptance placement and LMI synthesis (6.17)-(6.18)");
+  const poles::PlacementResult res =
+      poles::PlacePoles(setup.sys, setup.targets, setup.region, setup.options, s.path());
+  r.log.push_back(res.message);
+  if (!res.sdp_status.empty())
+    r.log.push_back("SDP (CSDP): " + res.sdp_status + ", " + std::to_string(res.sdp_iterations) +
+                    " iterations, " + std::to_string(res.sdp_variables) + " variables");
+  if (!res.ok) {
+    r.status = StudyStatus::kError;
+    r.message = "pole placement failed: " + res.message;
+    return r;
+  }
+  r.Set("assigned_residual_max", res.assigned_residual_max);
+  r.Set("free_poles_in_region", res.free_poles_in_region ? 1.0 : 0.0);
+  r.Set("free_pole_margin_min", std::isfinite(res.free_pole_margin_min) ? res.free_pole_margin_min : 0.0);
+  r.Set("gain_norm_f", res.f.norm());
+  r.Set("gain_norm_g", res.g.norm());
+  r.Set("gain_norm_min_norm_particular", std::hypot(res.f0.norm(), res.g0.norm()));
+  r.Set("sdp_iterations", res.sdp_iterations);
+  r.Set("sdp_variables", res.sdp_variables);
+  r.Set("assigned", res.p);
+  r.Set("free", static_cast<double>(res.free_poles.size()));
+
+  Table poles;  // Table 6.2's layout: open loop | desired | closed loop (+ residual, margin)
+  poles.columns = {"index", "open_loop_re", "open_loop_im", "desired_re", "desired_im",
+                   "closed_loop_re", "closed_loop_im", "residual", "region_margin"};
+  const long rows = res.open_loop.size();
+  for (long i = 0; i < rows; ++i) {
+    std::vector<io::Json> row = {static_cast<double>(i + 1), res.open_loop[i].real(), res.open_loop[i].imag()};
+    if (i < res.p) {
+      row.insert(row.end(), {res.desired[i].real(), res.desired[i].imag(), res.assigned_closed_loop[i].real(),
+                             res.assigned_closed_loop[i].imag(), res.residuals[i], "-"});
+    } else {
+      const long k = i - res.p;
+      row.insert(row.end(), {"-", "-", res.free_poles[k].real(), res.free_poles[k].imag(), "-", res.free_margins[k]});
+    }
+    poles.rows.push_back(std::move(row));
+  }
+  r.tables.emplace_back("poles", std::move(poles));
+  r.tables.emplace_back("f", VectorTable(res.f, "f [N s/m]"));
+  r.tables.emplace_back("g", VectorTable(res.g, "g [N/m]"));
+  r.tables.emplace_back("M", MatrixTable(setup.sys.M));
+  r.tables.emplace_back("C", MatrixTable(setup.sys.C));
+  r.tables.emplace_back("K", MatrixTable(setup.sys.K));
+  r.tables.emplace_back("b", VectorTable(setup.sys.b, "b"));
+  r.figures.push_back(PoleMap(res, setup.region));
+  control.Report(1.0, "done");
+  return r;
+}
+
+}  // namespace
+
+StudyType PolePlacementStudyType() {
+  StudyType t;
+  t.type = "pole_placement";
+  t.description = "Receptance partial pole placement with the free poles in an LMI region (thesis B ch. 6)";
+  t.figures = {"pole_map"};
+  t.settings = Schema();
+  t.validate = [](const io::Project& p, const io::JsonReader& s) { Build(p, s); };
+  t.run = Run;
+  return t;
+}
+EW_REGISTER_STUDY_TYPE(PolePlacementStudyType);
+
+}  // namespace ew

@@ -1,0 +1,79 @@
+// Study "pole_placement" (thesis B ch. 6): the example projects meet their references, the result
+// carries the documented quantities, tables and figure, and bad settings name their JSON path.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/input_error.h"
+#include "io/project.h"
+#include "study/study.h"
+#include "support/paths.h"
+
+namespace ew {
+namespace {
+
+const std::string kExamples = ew_test::SourcePath("/assets/examples/");
+
+void ExpectExample(const std::string& file) {
+  io::Project p = ew::LoadProjectFile(kExamples + file);
+  ASSERT_EQ(p.studies.size(), 1u);
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  ASSERT_EQ(r.status, StudyStatus::kOk) << file << ": " << r.message;
+  for (const auto& c : r.checks)
+    EXPECT_TRUE(c.pass) << file << " / " << c.reference.quantity << ": " << c.value;
+  for (const char* q : {"assigned_residual_max", "free_poles_in_region", "free_pole_margin_min", "gain_norm_f",
+                        "gain_norm_g", "sdp_iterations"})
+    EXPECT_NE(r.Find(q), nullptr) << q;
+  EXPECT_LE(*r.Find("assigned_residual_max"), 1e-8);
+  EXPECT_EQ(*r.Find("free_poles_in_region"), 1.0);
+  EXPECT_GT(*r.Find("free_pole_margin_min"), 0.0);
+  for (const char* t : {"poles", "f", "g", "M", "C", "K", "b"}) {
+    bool found = false;
+    for (const auto& [name, table] : r.tables) found = found || name == t;
+    EXPECT_TRUE(found) << t;
+  }
+  ASSERT_NE(r.FindFigure("pole_map"), nullptr);
+  EXPECT_EQ(r.FindFigure("pole_map")->panels[0].regions.size(), 1u);
+  for (const auto& l : r.log) std::cout << file << ": " << l << "\n";
+  std::cout << file << ": residual " << *r.Find("assigned_residual_max") << ", margin "
+            << *r.Find("free_pole_margin_min") << ", |f| " << *r.Find("gain_norm_f") << ", |g| "
+            << *r.Find("gain_norm_g") << ", min-norm " << *r.Find("gain_norm_min_norm_particular") << "\n";
+}
+
+TEST(PolesStudy, FiveDofExample) { ExpectExample("pole_placement_5dof.json"); }
+TEST(PolesStudy, BeamExample) { ExpectExample("pole_placement_beam.json"); }
+
+std::string Project(const std::string& settings) {
+  return R"({"eigenwork": 1, "name": "t", "model": {"type": "lumped", "network": {"masses": [{"name": "a", "mass": 1},
+    {"name": "b", "mass": 2}], "springs": [{"i": 0, "j": 1, "k": 100}, {"i": 0, "j": "ground", "k": 100}]},
+    "modal": {"solver": {"num_modes": 2}, "damping": 0.01, "actuators": [0], "sensors": [{"dof": 0}]}}, "studies": [{"name": "s", "type": "pole_placement", "settings": )" + settings + "}]}";
+}
+
+TEST(PolesStudy, BadSettingsNameThePath) {
+  auto message = [](const std::string& settings) {
+    try {
+      ew::ParseProject(Project(settings), "t.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(R"({"input_dof": 0})").find("studies[0].settings.targets"), std::string::npos)
+      << message(R"({"input_dof": 0})");
+  const std::string m2 = message(R"({"input_dof": 0, "targets": [[-1, 2], [-1, -2]], "region": [{"type": "cone"}]})");
+  EXPECT_NE(m2.find("studies[0].settings.region[0].type"), std::string::npos) << m2;
+  const std::string m3 = message(R"({"b": [1, 0, 0], "targets": [[-1, 2], [-1, -2]]})");
+  EXPECT_NE(m3.find("studies[0].settings.b"), std::string::npos) << m3;
+}
+
+TEST(PolesStudy, NonSelfConjugateTargetsAreAnErrorStatus) {
+  // Numerical infeasibility is a status with the reason, not an exception (engine cases:
+  // tests/engine/poles_placement_test.cc).
+  io::Project p = ew::ParseProject(Project(R"({"input_dof": 0, "targets": [[-1, 2]]})"), "t.json");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  EXPECT_EQ(r.status, StudyStatus::kError);
+  EXPECT_NE(r.message.find("not self-conjugate"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace ew
