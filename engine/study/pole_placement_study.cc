@@ -195,13 +195,13 @@ Figure PoleMap(const poles::PlacementResult& res, const poles::RegionSpec& regio
     const int steps = 400;
     for (int i = 0; i <= steps; ++i) {
       const double x = xmin + (xmax - xmin) * i / steps;
-      auto [lo, hi] = RegionSlice(region, x, ymax);
-      if (lo > hi) lo = hi = 0.0;
+      const auto [lo, hi] = RegionSlice(region, x, ymax);
+      if (lo > hi) continue;  // LMI regions are convex: the shaded abscissae are one interval
       sh.x.push_back(x);
       sh.y_low.push_back(lo);
       sh.y_high.push_back(hi);
     }
-    panel.regions.push_back(std::move(sh));
+    if (!sh.x.empty()) panel.regions.push_back(std::move(sh));
   }
   panel.series.push_back(series(res.open_loop, "open loop", MarkerShape::kCross, 0));
   panel.series.push_back(series(res.desired, "desired", MarkerShape::kCircle, 1));

@@ -30,12 +30,15 @@ TEST(HeadlessPolePlacementFigure, PoleMapRendersWithTheRegionShaded) {
   EXPECT_EQ(panel.series[1].x.size(), 6u);
   EXPECT_EQ(panel.series[2].x.size(), 10u);
   ASSERT_EQ(panel.regions.size(), 1u);
-  // The shaded band is empty right of Re = -10 and opens as the sector widens to the left.
+  // The shaded band lies left of Re = -10 and opens as the sector widens to the left.
   const ShadedRegion& reg = panel.regions[0];
+  ASSERT_FALSE(reg.x.empty());
   for (size_t i = 0; i < reg.x.size(); ++i) {
-    if (reg.x[i] >= -10.0) EXPECT_EQ(reg.y_high[i], reg.y_low[i]) << reg.x[i];
+    EXPECT_LT(reg.x[i], -10.0);
+    EXPECT_GT(reg.y_high[i], 0.0);
+    EXPECT_EQ(reg.y_low[i], -reg.y_high[i]);
   }
-  EXPECT_GT(reg.y_high.front(), 0.0);
+  EXPECT_GT(reg.y_high.front(), reg.y_high.back());
   const headless::Image img = headless::RenderFigure(*fig, 800, 560, kAssets);
   ASSERT_EQ(img.width, 800);
   ASSERT_EQ(img.plots.size(), 1u);
