@@ -58,6 +58,14 @@ if(NOT EIGENWORK_WASM)
   target_link_libraries(ew_core PUBLIC PkgConfig::IPOPT)
   target_compile_definitions(ew_core PUBLIC EIGENWORK_HAVE_IPOPT=1)
 endif()
+# Boost.Odeint (header-only, Debian libboost-dev): the stiff integrator of the isospectral flow
+# (assign/rosenbrock_stepper.cc). That one file is C++17: Boost 1.74's uBLAS calls
+# std::allocator::construct, removed in C++20. WASM: the headers come from EW_WASM_INCLUDE.
+if(NOT EIGENWORK_WASM)
+  find_path(BOOST_ODEINT_INCLUDE_DIR boost/numeric/odeint.hpp REQUIRED)
+endif()
+target_include_directories(ew_assign SYSTEM PRIVATE ${BOOST_ODEINT_INCLUDE_DIR})
+set_source_files_properties(assign/rosenbrock_stepper.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
 # CSDP (SDP backend of engine/optim), natively from Debian, in WASM built by build-wasm-deps.sh.
 target_link_libraries(ew_optim PUBLIC ew_csdp)
 target_compile_definitions(ew_optim PUBLIC EIGENWORK_HAVE_CSDP=1)

@@ -18,6 +18,7 @@ mkdir -p "$CACHE/src"
 WEB_PKGS=(
   cmake ninja-build ccache pkg-config
   libeigen3-dev libspectra-dev nlohmann-json3-dev libstb-dev
+  libboost-dev  # header-only Boost.Odeint (Rosenbrock4 of engine/assign/rosenbrock_stepper.cc)
   emscripten binaryen
   python3 dpkg-dev xz-utils
 )
