@@ -149,7 +149,7 @@ Spec ReadSpec(const io::Project& p, const io::JsonReader& s) {
                  element_bounds[k].second, q.dM, q.dK};
     spec.params.push_back(std::move(pr));
   }
-  auto pad = [n](const SparseMatrix& A) {
+  auto pad = [n](const structure::SparseMatrix& A) {
     MatrixXd D = MatrixXd::Zero(n, n);
     if (A.size()) D.topLeftCorner(A.rows(), A.cols()) = MatrixXd(A);
     return D;
