@@ -423,6 +423,15 @@ PlacementResult PlacePoles(const SecondOrderSystem& sys, const CVec& targets,
     const MatrixXd Ared = Ahat - Bhat * khat.transpose();
     res.free_poles = BalancedEigenvalues(Ared);
   }
+  // Iterative refinement of the assignment conditions T k = rhs (6.4): k = k0 + V k̂ meets them
+  // only to the rounding of the large null-space part V k̂ (the four-bar: ‖g‖ = 4e8 for a
+  // particular gain of 8.7e6); a minimum-norm correction T⁺(rhs − T k) lies in the row space of T
+  // and is of the size of that rounding, so the free poles move by a negligible amount.
+  // Without a region k is the pseudo-inverse solution itself and is left as it is.
+  for (int sweep = 0; sweep < 2 && nf > 0 && !region.parts.empty() && k.allFinite(); ++sweep) {
+    const VectorXd defect = rhs - T * k;
+    k += svd.matrixV().leftCols(p) * (sv.cwiseInverse().asDiagonal() * (svd.matrixU().leftCols(p).transpose() * defect));
+  }
   res.f = k.head(n);
   res.g = k.tail(n);
   if (!k.allFinite()) return fail("the gains are not finite");

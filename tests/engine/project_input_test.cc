@@ -78,10 +78,12 @@ void ExpectParsesOrReports(const std::string& text, const std::string& what) {
     // (the parse is where bad input must be caught); all other models also run every study.
     if (p.model.kind == ModelKind::kBlockWithHole) return;
     for (const auto& s : p.studies) {
-      // Assignment studies solve a homotopy path (0.1 to 3 s): thousands of damaged variants
-      // would take most of an hour, so they are parsed (and validated) only; their solver
-      // outcomes are tested in assign_*_test.cc.
-      if (s.type == "assign_passive") continue;
+      // Studies that solve an optimization or a flow per run (assign_passive: a homotopy path,
+      // 0.1 to 3 s; frequency_assignment: the isospectral flow, about 1 s; pole_placement: an
+      // SDP, up to 0.5 s on the four-bar): thousands of damaged variants would take most of an
+      // hour, so they are parsed (and validated) only; their solver outcomes and refusals are
+      // tested in assign_*_test.cc, spillover_test.cc and poles_*_test.cc.
+      if (s.type == "assign_passive" || s.type == "frequency_assignment" || s.type == "pole_placement") continue;
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;
     }
