@@ -1,5 +1,6 @@
 #include "assign/homotopy_assign.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -56,23 +57,39 @@ void Finish(const AssignmentProblem& p, const Vec& z, AssignOutcome& out) {
 void Snap(const AssignmentProblem& p, const AssignOptions& options, Vec& z, std::string& message) {
   if (!(options.snap_fraction > 0)) return;
   const Vec lo = p.base().lower_bounds(), hi = p.base().upper_bounds();
-  Vec snapped = z;
-  int count = 0;
+  // Candidates, smallest relative size first; each is set to 0 only if the cost of all snaps so
+  // far stays within snap_cost_increase of the unsnapped cost. One at a time, because a small but
+  // needed modification (a light mass that still carries a mode entry) must not block the snap of
+  // those that are rounding noise.
+  std::vector<std::pair<double, int>> candidates;
   for (int r = 0; r < p.nx(); ++r) {
     const bool zero_bound = lo[r] == 0.0 || hi[r] == 0.0;
-    if (zero_bound && z[r] != 0.0 && std::abs(z[r]) <= options.snap_fraction * (hi[r] - lo[r])) {
-      snapped[r] = 0.0;
+    const double size = std::abs(z[r]) / (hi[r] - lo[r]);
+    if (zero_bound && z[r] != 0.0 && size <= options.snap_fraction) candidates.push_back({size, r});
+  }
+  if (candidates.empty()) return;
+  std::sort(candidates.begin(), candidates.end());
+  const double before = p.Residual(z) + p.Penalty(z);
+  const double floor = 1e-20 * p.residual_scale() * p.residual_scale();  // an exact assignment
+  // Setting a modification to its zero bound never moves it out of its bounds; it is refused when
+  // it would violate the constraints more than the point already does.
+  const double allowed = std::max(1e-9, p.BoundsViolation(z));
+  Vec snapped = z;
+  int count = 0;
+  for (const auto& [size, r] : candidates) {
+    const double keep = snapped[r];
+    snapped[r] = 0.0;
+    const double after = p.Residual(snapped) + p.Penalty(snapped);
+    if (after <= before * (1 + options.snap_cost_increase) + floor && p.BoundsViolation(snapped) <= allowed) {
       ++count;
+    } else {
+      snapped[r] = keep;
     }
   }
   if (count == 0) return;
-  const double before = p.Residual(z) + p.Penalty(z), after = p.Residual(snapped) + p.Penalty(snapped);
-  const double floor = 1e-20 * p.residual_scale() * p.residual_scale();  // an exact assignment
-  if (after <= before * (1 + options.snap_cost_increase) + floor && p.BoundsViolation(snapped) <= 1e-9) {
-    z = snapped;
-    message += "; " + std::to_string(count) + " modification(s) within " + optim::FormatNumber(options.snap_fraction) +
-               " of their range from 0 set to 0";
-  }
+  z = snapped;
+  message += "; " + std::to_string(count) + " modification(s) within " + optim::FormatNumber(options.snap_fraction) +
+             " of their range from 0 set to 0";
 }
 
 // Alternating least squares after the last solve, kept when it lowers the cost by a tenth or more.
