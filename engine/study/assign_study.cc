@@ -98,17 +98,6 @@ std::string Printf(const char* fmt, double v) {
   return buf;
 }
 
-Table MatrixTable(const Eigen::MatrixXd& A) {
-  Table t;
-  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
-  for (long i = 0; i < A.rows(); ++i) {
-    std::vector<io::Json> row;
-    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
-
 Figure FrfFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep, int input, double eta, int points) {
   double lo = 1e300, hi = 0;
   for (const auto& t : spec.targets) {

@@ -137,17 +137,6 @@ Setup Build(const io::Project& p, const io::JsonReader& s) {
   return out;
 }
 
-Table MatrixTable(const MatrixXd& A) {
-  Table t;
-  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
-  for (long i = 0; i < A.rows(); ++i) {
-    std::vector<io::Json> row;
-    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
-
 Panel MacPanel(const MatrixXd& mac, const std::string& title) {
   Panel panel;
   panel.title = title;

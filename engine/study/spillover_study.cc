@@ -256,17 +256,6 @@ Spec ReadSpec(const io::Project& p, const io::JsonReader& s) {
   return spec;
 }
 
-Table MatrixTable(const MatrixXd& A) {
-  Table t;
-  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
-  for (long i = 0; i < A.rows(); ++i) {
-    std::vector<io::Json> row;
-    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
-
 // Relative error in percent against the wanted spectrum (targets μ, the others λ0), as Tables 4.2/4.4/4.6.
 VectorXd RelErrorPercent(const VectorXd& lambda, const VectorXd& wanted) {
   if (lambda.size() != wanted.size()) return VectorXd();

@@ -305,4 +305,15 @@ io::Project ParseProject(const std::string& text, const std::string& source_name
 
 io::Project LoadProjectFile(const std::string& file) { return ParseProject(io::ReadTextFile(file), file); }
 
+Table MatrixTable(const Eigen::MatrixXd& A) {
+  Table t;
+  for (long j = 0; j < A.cols(); ++j) t.columns.push_back("c" + std::to_string(j));
+  for (long i = 0; i < A.rows(); ++i) {
+    std::vector<io::Json> row;
+    for (long j = 0; j < A.cols(); ++j) row.push_back(A(i, j));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 }  // namespace ew

@@ -3,6 +3,8 @@
 // settings fail when the file is opened) and a runner.
 #pragma once
 
+#include <Eigen/Dense>
+
 #include <atomic>
 #include <functional>
 #include <list>
@@ -28,6 +30,10 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<io::Json>> rows;  // cells: numbers or strings
 };
+
+/// A full matrix as a table (columns c0, c1, ...; one row per matrix row), the layout of the
+/// `M`, `K`, ... tables that let a user check a result with another tool.
+Table MatrixTable(const Eigen::MatrixXd& A);
 
 /// One comparison of a computed quantity with its published reference.
 struct Check {
