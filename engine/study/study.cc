@@ -34,6 +34,12 @@ const double* StudyResult::Find(const std::string& name) const {
   return nullptr;
 }
 
+const Table* StudyResult::FindTable(const std::string& name) const {
+  for (const auto& [n, t] : tables)
+    if (n == name) return &t;
+  return nullptr;
+}
+
 const Figure* StudyResult::FindFigure(const std::string& name) const {
   for (const auto& f : figures)
     if (f.name == name) return &f;

@@ -69,6 +69,8 @@ struct StudyResult {
 
   void Set(const std::string& name, double value);
   const double* Find(const std::string& name) const;
+  /// The table called `name`, or null.
+  const Table* FindTable(const std::string& name) const;
   const Figure* FindFigure(const std::string& name) const;
   /// The documented results.json object; `figure_files` are the PNGs written beside it.
   io::Json ToJson(const std::vector<std::string>& figure_files) const;

@@ -21,12 +21,6 @@ namespace ew::ui {
 
 namespace {
 
-const Table* FindTable(const StudyResult& r, const std::string& name) {
-  for (const auto& [n, t] : r.tables)
-    if (n == name) return &t;
-  return nullptr;
-}
-
 void CellValue(const io::Json& v, const char* fmt) {
   ImGui::TableNextColumn();
   if (v.is_number()) ImGui::Text(fmt, v.get<double>());
@@ -102,17 +96,17 @@ bool DrawAssignSummary(const StudyResult& r) {
     std::snprintf(line, sizeof line, "%starget %zu: %.4f Hz, cosine %.5f", readout.empty() ? "" : "; ", h, *f, *c);
     readout += line;
   }
-  if (const Table* t = FindTable(r, "eigenpairs")) {
+  if (const Table* t = r.FindTable("eigenpairs")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Eigenpairs (Tables 2.3, 3.3)");
     DrawTable("assign_eigenpairs", *t, {"%s", "%.2f", "%.4f", "%+.4f", "%.5f", "%.4f", "%.5f"});
   }
-  if (const Table* t = FindTable(r, "parameters")) {
+  if (const Table* t = r.FindTable("parameters")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Modifications (Tables 2.2, 2.4, 3.2, 3.5)");
     DrawTable("assign_parameters", *t, {"%s", "%s", "%.6g", "%+.6g", "%.6g", "%.6g"});
   }
-  if (const Table* t = FindTable(r, "eigenvectors")) {
+  if (const Table* t = r.FindTable("eigenvectors")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Eigenvectors: desired (value or bounds) and obtained");
     DrawTable("assign_vectors", *t, {"%s"});

@@ -15,12 +15,6 @@ namespace ew::ui {
 
 namespace {
 
-const Table* FindTable(const StudyResult& r, const std::string& name) {
-  for (const auto& [n, t] : r.tables)
-    if (n == name) return &t;
-  return nullptr;
-}
-
 void DrawTable(const char* id, const Table& t, const std::vector<const char*>& formats) {
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX;
   if (!ImGui::BeginTable(id, static_cast<int>(t.columns.size()), flags)) return;
@@ -54,12 +48,12 @@ class SpilloverView final : public StudyView {
     if (a && o && t && F && g)
       ImGui::Text("assigned: max error %.4f %%, others (spill-over): max %.4f %%; flow to t = %.4g (%s), F = %.4g", *a, *o,
                   *t, *g > 0 ? "gradient below tolerance" : "reached T_f", *F);
-    if (const Table* ev = FindTable(r, "eigenvalues")) {
+    if (const Table* ev = r.FindTable("eigenvalues")) {
       ImGui::Separator();
       ImGui::TextUnformatted("Eigenvalues [rad^2/s^2] and relative errors [%] (Tables 4.2, 4.4, 4.6)");
       DrawTable("spill_eigenvalues", *ev, {"%s", "%.5g", "%.5g", "%.5g", "%.5g", "%.4f", "%.4f", "%.4f"});
     }
-    if (const Table* pt = FindTable(r, "parameters")) {
+    if (const Table* pt = r.FindTable("parameters")) {
       ImGui::Separator();
       ImGui::TextUnformatted("Modifications (Tables 4.1, 4.3, 4.5)");
       DrawTable("spill_parameters", *pt, {"%s", "%s", "%.5g", "%+.5g", "%.5g", "%.5g", "%s"});

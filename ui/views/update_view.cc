@@ -13,12 +13,6 @@ namespace ew::ui {
 
 namespace {
 
-const Table* FindUpdateTable(const StudyResult& r, const std::string& name) {
-  for (const auto& [n, t] : r.tables)
-    if (n == name) return &t;
-  return nullptr;
-}
-
 void UpdateCell(const io::Json& v, const char* fmt) {
   ImGui::TableNextColumn();
   if (v.is_number()) ImGui::Text(fmt, v.get<double>());
@@ -54,12 +48,12 @@ void DrawUpdateSummary(const StudyResult& r) {
   if (m0 && m1) ImGui::Text("total mass %.6g kg -> %.6g kg", *m0, *m1);
   for (const auto& line : r.log)
     if (line.rfind("input check: ", 0) == 0) ImGui::TextColored(ImVec4(0.95f, 0.7f, 0.2f, 1.0f), "%s", line.c_str());
-  if (const Table* t = FindUpdateTable(r, "modes")) {
+  if (const Table* t = r.FindTable("modes")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Measured and model modes (Table 5.4; errors signed)");
     DrawUpdateTable("update_modes", *t, {"%.0f", "%.3f", "%.3f", "%.3f", "%+.3f", "%+.3f", "%.4f", "%.4f"});
   }
-  if (const Table* t = FindUpdateTable(r, "parameters")) {
+  if (const Table* t = r.FindTable("parameters")) {
     ImGui::Separator();
     ImGui::TextUnformatted("Updating parameters (Table 5.3)");
     DrawUpdateTable("update_parameters", *t, {"%.0f", "%s", "%s", "%.6g", "%.6g", "%.6g", "%.6g", "%+.4g", "%s"});
