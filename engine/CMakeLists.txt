@@ -17,7 +17,9 @@
 #                             ch. 2–3): specification, lifted homotopy, matching, reports
 #   update     → model, optim  model updating from measured modal data (thesis B §5.4–5.5)
 #   poles      → model, optim  receptance partial pole placement, LMI regions (thesis B ch. 6)
-#   study      → cso, io, assign, update, poles   study types, settings, results
+#   hybrid     → model, optim, lti  hybrid (passive + active) eigenstructure assignment: allowable
+#                             subspaces, rank minimization, second-order partial assignment (ch. 7)
+#   study      → cso, io, assign, update, poles, hybrid   study types, settings, results
 #
 # The ew_engine_domain(NAME DEPENDENCIES...) lines below are the graph. Dependencies are
 # transitive (PUBLIC), so each domain sees everything below it. Every target has engine/ as its
@@ -54,7 +56,8 @@ ew_engine_domain(cso pdss optim)
 ew_engine_domain(assign structure modal model lti optim)
 ew_engine_domain(update model optim)
 ew_engine_domain(poles model optim)
-ew_engine_domain(study cso io assign update poles)
+ew_engine_domain(hybrid model optim lti)
+ew_engine_domain(study cso io assign update poles hybrid)
 
 # Third-party libraries where they are used. core/versions.cc reports the versions of Eigen,
 # Spectra, nlohmann_json, NLopt and Ipopt, so core sees their headers.
