@@ -4,13 +4,14 @@
 // engine/assign/assign_json.h; the results follow Tables 2.2/2.3 and 3.2/3.3 and figure 2.2.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "assign/assign_json.h"
 #include "assign/assignment_problem.h"
 #include "assign/assignment_report.h"
 #include "assign/homotopy_assign.h"
+#include "study/assign_figures.h"
 #include "study/common_settings.h"
+#include "study/readout.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -92,125 +93,6 @@ AssignmentSpec ReadSpec(const io::Project& p, const io::JsonReader& s) {
   return spec;
 }
 
-std::string Printf(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-Figure FrfFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep, int input, double eta, int points) {
-  double lo = 1e300, hi = 0;
-  for (const auto& t : spec.targets) {
-    lo = std::min(lo, t.frequency_hz);
-    hi = std::max(hi, t.frequency_hz);
-  }
-  lo *= 0.5;
-  hi *= 1.5;
-  Eigen::VectorXd hz = Eigen::VectorXd::LinSpaced(points, lo, hi);
-  std::vector<int> outputs;
-  for (int j = 0; j < spec.dofs(); ++j) outputs.push_back(j);
-  const Eigen::MatrixXd H0 = assign::FrequencyResponse(spec.M, spec.K, outputs, input, hz, eta);
-  const Eigen::MatrixXd H1 = assign::FrequencyResponse(rep.M, rep.K, outputs, input, hz, eta);
-  Figure f;
-  f.name = "frf";
-  f.title = "Frequency responses H_i," + std::to_string(input) + " before (dashed) and after (solid) the modification";
-  Panel panel;
-  panel.x_label = "Frequency [Hz]";
-  panel.y_label = "|H| [m/N]";
-  panel.y_scale = AxisScale::kLog10;
-  const int shown = std::min(spec.dofs(), 10);
-  for (int i = 0; i < shown; ++i) {
-    for (int after = 0; after < 2; ++after) {
-      Series s;
-      s.label = spec.DofName(i) + (after ? "" : " (original)");
-      s.style = after ? LineStyle::kSolid : LineStyle::kDashed;
-      s.color = i;
-      s.width = after ? 2.0f : 1.0f;
-      const Eigen::MatrixXd& H = after ? H1 : H0;
-      for (int k = 0; k < points; ++k) {
-        s.x.push_back(hz[k]);
-        s.y.push_back(std::max(H(i, k), 1e-300));
-      }
-      panel.series.push_back(std::move(s));
-    }
-  }
-  // The desired frequencies as grey dashed lines, each named at its foot (one legend entry).
-  for (size_t h = 0; h < spec.targets.size(); ++h) {
-    const auto& t = spec.targets[h];
-    panel.marker_lines.push_back({t.frequency_hz, h == 0 ? "target frequencies" : "##target" + std::to_string(h), 7,
-                                  t.name + ": " + Printf("%.6g", t.frequency_hz) + " Hz"});
-  }
-  f.panels.push_back(std::move(panel));
-  return f;
-}
-
-// The mode-shape comparison (the shapes of thesis B figures 2.4, 2.5 and the vectors of Tables
-// 2.3, 3.3 on one axis), one panel per target: the desired entries (markers),
-// the bounds of the unknown entries (shaded), and the original and obtained matched modes over
-// all dofs, each scaled to the desired entries by least squares (MatchTargets: sign and scale
-// of the desired vector), so the three read on one axis.
-Figure ModeComparisonFigure(const AssignmentSpec& spec, const assign::AssignmentReport& rep) {
-  Figure f;
-  f.name = "mode_comparison";
-  f.title = "Mode shapes: desired, original and obtained (scaled to the desired entries)";
-  f.columns = std::min<int>(2, std::max<size_t>(1, spec.targets.size()));
-  f.link_x = false;
-  const int n = spec.dofs();
-  for (size_t h = 0; h < spec.targets.size(); ++h) {
-    const assign::TargetSpec& t = spec.targets[h];
-    Panel panel;
-    panel.title = t.name + " at " + Printf("%.6g", t.frequency_hz) + " Hz: cosine " +
-                  Printf("%.4f", rep.before[h].cosine) + " -> " + Printf("%.4f", rep.after[h].cosine);
-    panel.x_label = "dof";
-    panel.y_label = "entry";
-    panel.x_limits = std::make_pair(0.5, n + 0.5);
-    if (n <= 12)
-      for (int j = 0; j < n; ++j) panel.x_ticks.push_back({j + 1.0, spec.DofName(j)});
-    else
-      panel.x_unit = AxisUnit::kInteger;
-    Series desired;
-    desired.label = "desired";
-    desired.kind = SeriesKind::kMarkers;
-    desired.marker = MarkerShape::kSquare;
-    desired.color = 0;
-    for (int j = 0; j < n; ++j) {
-      const assign::EntrySpec& e = t.entries[j];
-      if (e.HasDesired()) {
-        desired.x.push_back(j + 1.0);
-        desired.y.push_back(e.desired);
-      }
-      if (!e.prescribed) {
-        ShadedRegion b;
-        b.label = panel.regions.empty() ? "bounds of the unknowns" : "##bounds" + std::to_string(j);
-        b.x = {j + 0.75, j + 1.25};
-        b.y_low = {e.lower, e.lower};
-        b.y_high = {e.upper, e.upper};
-        b.color = 0;
-        panel.regions.push_back(std::move(b));
-      }
-    }
-    const auto shape = [&](const assign::MatchedPair& m, const char* what, LineStyle style, int color) {
-      Series s;
-      s.label = std::string(what) + " (" + Printf("%.2f", m.frequency_hz) + " Hz)";
-      s.kind = SeriesKind::kLineMarkers;
-      s.style = style;
-      s.color = color;
-      s.width = style == LineStyle::kSolid ? 2.0f : 1.5f;
-      s.marker = style == LineStyle::kSolid ? MarkerShape::kCircle : MarkerShape::kDiamond;
-      for (int j = 0; j < m.vector.size(); ++j) {
-        s.x.push_back(j + 1.0);
-        s.y.push_back(m.vector[j]);
-      }
-      return s;
-    };
-    if (rep.before[h].vector.size()) panel.series.push_back(shape(rep.before[h], "original", LineStyle::kDashed, 1));
-    if (rep.after[h].vector.size()) panel.series.push_back(shape(rep.after[h], "obtained", LineStyle::kSolid, 2));
-    panel.series.push_back(std::move(desired));  // on top
-    f.panels.push_back(std::move(panel));
-  }
-  return f;
-}
-
 StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& control) {
   StudyResult r;
   const io::JsonReader s(study.settings, study.path + ".settings");
@@ -238,8 +120,8 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
     const double done = (start - 1 + lambda) / o.starts;
     const bool path = !complete && o.method == assign::AssignMethod::kHomotopy;
     control.Report(0.05 + 0.85 * done, "start " + std::to_string(start) + " of " + std::to_string(o.starts) +
-                                           (path ? ": homotopy lambda = " + Printf("%.3f", lambda) : std::string(": solved")) +
-                                           ", cost " + Printf("%.4g", cost));
+                                           (path ? ": homotopy lambda = " + FormatFixed(lambda, 3) : std::string(": solved")) +
+                                           ", cost " + FormatSignificant(cost, 4));
     control.ReportIteration(++steps, cost, 0.0);
     return !control.Cancelled();
   };
@@ -332,8 +214,8 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.tables.emplace_back("K", MatrixTable(rep.K));
   const int input = in.Has("frf_input") ? static_cast<int>(in.Integer("frf_input"))
                                         : static_cast<int>(p.model.Analysis().free_dofs) - 1;
-  r.figures.push_back(FrfFigure(partial, rep, input, in.Number("frf_damping"), static_cast<int>(in.Integer("frf_points"))));
-  r.figures.push_back(ModeComparisonFigure(partial, rep));
+  r.figures.push_back(AssignFrfFigure(partial, rep, input, in.Number("frf_damping"), static_cast<int>(in.Integer("frf_points"))));
+  r.figures.push_back(AssignModeComparisonFigure(partial, rep));
   control.Report(1.0, "done");
   return r;
 }

@@ -53,6 +53,14 @@ std::string FormatSignificant(double value, int digits) {
   return buf;
 }
 
+std::string FormatFixed(double value, int decimals) {
+  if (std::isnan(value)) return "-";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 17), value);
+  return buf;
+}
+
 std::string QuantityUnit(const std::string& key) {
   for (const UnitSuffix& u : kUnits)
     if (EndsWith(key, u.suffix)) return u.unit;

@@ -16,6 +16,9 @@ namespace ew {
 /// NaN, "inf" / "-inf".
 std::string FormatSignificant(double value, int digits = 5);
 
+/// `value` with `decimals` digits after the point (%.Nf style); "-" for NaN, "inf" / "-inf".
+std::string FormatFixed(double value, int decimals);
+
 /// A result key as a label with its unit: the unit suffix (_rad_s, _deg, _db, _s, _pct, _hz,
 /// _kg, _m) becomes "[unit]", underscores become spaces, and the keys whose convention needs
 /// saying get it ("pm_deg": the headline PM at the first crossover, thesis A Table 5-1).
