@@ -78,6 +78,11 @@ void CheckFamily(const AffineFamily& f, int n, const std::string& prefix, const 
 
 }  // namespace
 
+void CheckFeasibleSpace(const AffineFamily& mass, const AffineFamily& stiffness, int n, const std::string& prefix) {
+  CheckFamily(mass, n, prefix, "mass");
+  CheckFamily(stiffness, n, prefix, "stiffness");
+}
+
 const char* ToString(FlowStop s) {
   switch (s) {
     case FlowStop::kFinalTime: return "reached T_f";
@@ -200,8 +205,7 @@ FlowResult IsospectralFlow(const MatrixXd& Ms, const MatrixXd& Ks, const AffineF
   const int n = static_cast<int>(Ms.rows());
   if (Ms.cols() != n || Ks.rows() != n || Ks.cols() != n)
     throw InputError(prefix, "square M_s, K_s of one size", std::to_string(Ms.rows()) + " x " + std::to_string(Ms.cols()));
-  CheckFamily(mass, n, prefix, "mass");
-  CheckFamily(stiffness, n, prefix, "stiffness");
+  CheckFeasibleSpace(mass, stiffness, n, prefix);
   if (!(o.mass_scale > 0) || !(o.stiffness_scale > 0) || !(o.t_final > 0))
     throw InputError(prefix, "positive scalings and T_f", "a non-positive one");
   const double alpha = o.mass_scale, beta = o.stiffness_scale;
@@ -306,7 +310,7 @@ FlowResult IsospectralFlow(const MatrixXd& Ms, const MatrixXd& Ks, const AffineF
     }
     r.history.push_back(sample(t, P));
     if (r.history.back().gradient_norm <= o.gradient_tolerance * g0) r.stop = FlowStop::kGradientTolerance;
-    if (o.on_step && !o.on_step(t, r.history.back().F)) r.stop = FlowStop::kCancelled;
+    if (o.on_step && !o.on_step(r.history.back())) r.stop = FlowStop::kCancelled;
   }
   if (t >= o.t_final && r.stop == FlowStop::kFinalTime) t = o.t_final;
   r.t_end = t;

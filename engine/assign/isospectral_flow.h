@@ -85,17 +85,6 @@ class BoundedProjection {
 enum class FlowStop { kFinalTime, kGradientTolerance, kCancelled, kStepFailure };
 const char* ToString(FlowStop s);
 
-struct FlowOptions {
-  double mass_scale = 1.0;       // α of (4.24) ("η" in §4.3)
-  double stiffness_scale = 1.0;  // β of (4.24) ("τ" in §4.3)
-  double t_final = 100.0;        // T_f
-  double gradient_tolerance = 1e-10;  // relative to ‖∇F(I)‖_F
-  double rel_tol = 1e-8, abs_tol = 1e-10;  // Rosenbrock4 error control on P (dimensionless)
-  long max_steps = 200000;
-  /// Called after every accepted step with (t, F); return false to cancel.
-  std::function<bool(double, double)> on_step;
-};
-
 struct FlowSample {
   double t = 0.0;
   double F = 0.0;                // of the scaled problem (4.24)
@@ -103,6 +92,18 @@ struct FlowSample {
   Eigen::VectorXd x, y;          // coefficients of the projection (4.20) at P(t), unscaled
   Eigen::VectorXd lambda_projected;  // eigenvalues of (P1(PᵀM_sP), P2(PᵀK_sP)), unscaled
   double isospectral_error = 0.0;    // max_i |λ_i(PᵀM_sP, PᵀK_sP) − λ_i(M_s, K_s)| / λ_i(M_s, K_s)
+};
+
+struct FlowOptions {
+  double mass_scale = 1.0;       // α of (4.24) ("η" in §4.3)
+  double stiffness_scale = 1.0;  // β of (4.24) ("τ" in §4.3)
+  double t_final = 100.0;        // T_f
+  double gradient_tolerance = 1e-10;  // relative to ‖∇F(I)‖_F
+  double rel_tol = 1e-8, abs_tol = 1e-10;  // Rosenbrock4 error control on P (dimensionless)
+  long max_steps = 200000;
+  /// Called after every accepted step with its sample (t, F, the projected system's eigenvalues;
+  /// the UI's live plot); return false to cancel.
+  std::function<bool(const FlowSample&)> on_step;
 };
 
 struct FlowResult {
@@ -118,6 +119,10 @@ struct FlowResult {
   double projection_seconds = 0.0, seconds = 0.0;
   bool ok() const { return stop == FlowStop::kFinalTime || stop == FlowStop::kGradientTolerance; }
 };
+
+/// The input checks of IsospectralFlow alone (for a study's validation at load, before any
+/// solve): sizes, topologies, bounds and linear constraints of both halves of V̂.
+void CheckFeasibleSpace(const AffineFamily& mass, const AffineFamily& stiffness, int n, const std::string& prefix);
 
 /// Throws ew::InputError (path `prefix.…`) for sizes that do not match, a zero or linearly
 /// dependent topology, bounds with lower > upper or that exclude the unmodified design (0), and
