@@ -12,7 +12,7 @@
 
 int main() {
   bool ok = true;
-  for (const char* stem : {"spillover_cantilever", "spillover_feeder13"}) {
+  for (const char* stem : {"spillover_cantilever", "spillover_lumped10", "spillover_feeder13"}) {
     const ew::io::Project p =
         ew::LoadProjectFile(ew_test::SourcePath(std::string("/assets/examples/") + stem + ".json"));
     const ew::StudySpec* spec = p.FindStudy("spillover");
