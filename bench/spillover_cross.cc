@@ -1,6 +1,6 @@
 // Natural-frequency assignment without spill-over (issue 16, thesis B ch. 4): the study
 // "frequency_assignment" of the example projects, direct updating plus the isospectral flow to
-// the thesis's T_f (cantilever T_f = 100, feeder T_f = 100), native and WASM (make bench prints
+// the thesis's T_f (cantilever T_f = 100, 10-mass network T_f = 30, feeder T_f = 100), native and WASM (make bench prints
 // the medians and the ratio). The right-hand-side evaluations, accepted steps and the time spent
 // in the projections P1, P2 of the last run go to stderr.
 #include <cstdio>
