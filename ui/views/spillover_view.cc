@@ -3,8 +3,9 @@
 // the wanted spectrum), the modifications with their bounds and active flags (Tables 4.1, 4.3,
 // 4.5) and how the flow ended. Registered as the "Frequency assignment" tab of the Study results
 // window; F(P(t)), the eigenvalues along the flow and the error comparison (engine-built figures
-// flow_distance, flow_eigenvalues, eigenvalue_comparison) are in the generic figure tabs, live
-// while the study runs (its iterations report F).
+// flow_distance, flow_eigenvalues, eigenvalue_comparison) are in the generic figure tabs. The
+// specification form and the run with the live flow plots are the Frequency assignment panel
+// (spillover_panel.cc).
 #include <imgui.h>
 
 #include <string>
