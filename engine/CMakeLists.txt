@@ -17,8 +17,9 @@
 #                             ch. 2–3): specification, lifted homotopy, matching, reports
 #   update     → model, optim  model updating from measured modal data (thesis B §5.4–5.5)
 #   poles      → model, optim  receptance partial pole placement, LMI regions (thesis B ch. 6)
-#   hybrid     → model, optim, lti  hybrid (passive + active) eigenstructure assignment: allowable
-#                             subspaces, rank minimization, second-order partial assignment (ch. 7)
+#   hybrid     → model, optim, lti, assign  hybrid (passive + active) eigenstructure assignment:
+#                             allowable subspaces, rank minimization, second-order partial
+#                             assignment (ch. 7); the passive design and Γ come from assign
 #   study      → cso, io, assign, update, poles, hybrid   study types, settings, results
 #
 # The ew_engine_domain(NAME DEPENDENCIES...) lines below are the graph. Dependencies are
@@ -56,7 +57,7 @@ ew_engine_domain(cso pdss optim)
 ew_engine_domain(assign structure modal model lti optim)
 ew_engine_domain(update model optim)
 ew_engine_domain(poles model optim)
-ew_engine_domain(hybrid model optim lti)
+ew_engine_domain(hybrid model optim lti assign)
 ew_engine_domain(study cso io assign update poles hybrid)
 
 # Third-party libraries where they are used. core/versions.cc reports the versions of Eigen,
