@@ -156,6 +156,22 @@ std::string Fmt(const char* f, double v) {
   return b;
 }
 
+// Bars are 0.8 x-units wide: bar h of group k at k (N_e + 1) + h + 1, a gap between groups.
+double BarX(int k, int h, int ne) { return k * (ne + 1) + h + 1.0; }
+double GroupX(int k, int ne) { return k * (ne + 1) + 0.5 * (ne + 1); }
+
+std::string ShortTitle(Pipeline p) {
+  switch (p) {
+    case Pipeline::kActive: return "active";
+    case Pipeline::kDsm: return "DSM";
+    case Pipeline::kDsmActive: return "DSM+active";
+    case Pipeline::kAlg1Guess1: return "Alg. 1 (g. 1)";
+    case Pipeline::kAlg1Guess2: return "Alg. 1 (g. 2)";
+    case Pipeline::kAlg2: return "Alg. 2";
+  }
+  return "";
+}
+
 Figure PipelinesFigure(const HybridSpec& s, const std::vector<PipelineReport>& reps) {
   Figure f;
   f.name = "pipelines";
@@ -165,14 +181,13 @@ Figure PipelinesFigure(const HybridSpec& s, const std::vector<PipelineReport>& r
   cos.y_label = "cos(u_des, u_obt)";
   err.y_label = "|f_des - f_obt| [Hz]";
   const int ne = static_cast<int>(s.targets.size());
-  const double w = 0.8 / ne;
   for (int h = 0; h < ne; ++h) {
     Series c, e;
     c.label = e.label = s.targets[h].name + Fmt(" (%.2f Hz)", s.targets[h].frequency_hz);
     c.kind = e.kind = SeriesKind::kBars;
     c.color = e.color = h;
     for (size_t k = 0; k < reps.size(); ++k) {
-      const double x = static_cast<double>(k + 1) - 0.4 + w * (h + 0.5);
+      const double x = BarX(static_cast<int>(k), h, ne);
       c.x.push_back(x);
       e.x.push_back(x);
       c.y.push_back(reps[k].ok ? reps[k].cosine(h) : 0.0);
@@ -182,8 +197,8 @@ Figure PipelinesFigure(const HybridSpec& s, const std::vector<PipelineReport>& r
     err.series.push_back(std::move(e));
   }
   for (size_t k = 0; k < reps.size(); ++k) {
-    cos.x_ticks.push_back({static_cast<double>(k + 1), hybrid::PipelineTitle(reps[k].pipeline)});
-    err.x_ticks.push_back({static_cast<double>(k + 1), hybrid::PipelineTitle(reps[k].pipeline)});
+    cos.x_ticks.push_back({GroupX(static_cast<int>(k), ne), ShortTitle(reps[k].pipeline)});
+    err.x_ticks.push_back({GroupX(static_cast<int>(k), ne), ShortTitle(reps[k].pipeline)});
   }
   cos.y_limits = std::make_pair(0.0, 1.05);
   f.panels = {std::move(cos), std::move(err)};
@@ -199,21 +214,20 @@ Figure CosinesFigure(const HybridSpec& s, const std::vector<PipelineReport>& rep
   p.y_limits = std::make_pair(0.0, 1.05);
   const int ne = static_cast<int>(s.targets.size());
   const int groups = static_cast<int>(reps.size()) + 1;  // before, then each pipeline's after
-  const double w = 0.8 / ne;
   for (int h = 0; h < ne; ++h) {
     Series c;
     c.label = s.targets[h].name + Fmt(" (%.2f Hz)", s.targets[h].frequency_hz);
     c.kind = SeriesKind::kBars;
     c.color = h;
     for (int g = 0; g < groups; ++g) {
-      c.x.push_back(g + 1 - 0.4 + w * (h + 0.5));
+      c.x.push_back(BarX(g, h, ne));
       c.y.push_back(g == 0 ? reps.front().cos_before(h) : reps[g - 1].cos_after(h));
     }
     p.series.push_back(std::move(c));
   }
-  p.x_ticks.push_back({1.0, "original"});
+  p.x_ticks.push_back({GroupX(0, ne), "original"});
   for (size_t k = 0; k < reps.size(); ++k)
-    p.x_ticks.push_back({static_cast<double>(k + 2), hybrid::PipelineTitle(reps[k].pipeline)});
+    p.x_ticks.push_back({GroupX(static_cast<int>(k) + 1, ne), ShortTitle(reps[k].pipeline)});
   f.panels.push_back(std::move(p));
   return f;
 }
