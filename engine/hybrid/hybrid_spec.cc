@@ -32,7 +32,7 @@ Eigen::MatrixXd Remove(const Eigen::MatrixXd& A, const std::vector<int>& keep) {
 
 }  // namespace
 
-void HybridSpec::Validate(const std::string& prefix) const {
+void HybridSpec::Validate(const std::string& prefix, const std::string& vector_key) const {
   const int n = dofs();
   if (n == 0 || M.cols() != n || K.rows() != n || K.cols() != n)
     throw InputError(prefix + ".K", "M and K must be square of one size (M is " + Str(M.rows()) +
@@ -72,13 +72,14 @@ void HybridSpec::Validate(const std::string& prefix) const {
     if (!(t.frequency_hz > 0) || !std::isfinite(t.frequency_hz))
       throw InputError(p + ".frequency_hz", "a positive frequency", Num(t.frequency_hz));
     if (t.u.size() != n)
-      throw InputError(p + ".u", "a vector of " + Str(n) + " entries (one per dof)",
+      throw InputError(p + "." + vector_key, "a vector of " + Str(n) + " entries (one per dof)",
                        Str(t.u.size()) + " entries");
-    if (!t.u.allFinite()) throw InputError(p + ".u", "finite entries");
-    if (t.u.norm() == 0) throw InputError(p + ".u", "a nonzero vector");
+    if (!t.u.allFinite()) throw InputError(p + "." + vector_key, "finite entries");
+    if (t.u.norm() == 0) throw InputError(p + "." + vector_key, "a nonzero vector");
     for (int d : fixed)
       if (t.u(d) != 0)
-        throw InputError(p + ".u[" + Str(d) + "]", "0 (dof " + Str(d) + " is clamped)", Num(t.u(d)));
+        throw InputError(p + "." + vector_key + "[" + Str(d) + "]", "0 (dof " + Str(d) + " is clamped)",
+                         Num(t.u(d)));
   }
   if (actuators.empty()) throw InputError(prefix + ".actuators", "at least one actuated dof");
   std::set<int> seen;

@@ -46,7 +46,8 @@ struct HybridSpec {
   /// finite; a topology matrix of the wrong size or not symmetric; lower > upper or an infinite
   /// bound; a target vector of the wrong length, zero, or nonzero at a clamped dof; a non-positive
   /// frequency; no target; no actuator, an actuator out of range, repeated or on a clamped dof.
-  void Validate(const std::string& prefix = "hybrid") const;
+  /// `vector_key` names the target vectors in messages (a project file calls them "entries").
+  void Validate(const std::string& prefix = "hybrid", const std::string& vector_key = "u") const;
   /// Clamped dofs removed (Validate first). Without clamped dofs: a copy.
   HybridSpec Reduced() const;
   /// B (N × N_B).

@@ -46,6 +46,17 @@ std::unique_ptr<optim::Solver> Backend(const std::string& name, const optim::Pro
   return s;
 }
 
+// The data of X(x) (7.12) must be finite: a huge M or K (1e308 kg) overflows c_i, and a backend
+// must never see NaN (CSDP ends the process on some numerical failures).
+bool FiniteData(const AffineResiduals& c, const Eigen::VectorXd& scales) {
+  if (!c.c0.allFinite() || !scales.allFinite()) return false;
+  for (const auto& C : c.C)
+    if (!C.allFinite()) return false;
+  return true;
+}
+const char* kNotFinite =
+    "the residual vectors c_i (7.12) overflow (M, K or a topology matrix too large for double precision)";
+
 std::string StatusText(const optim::Result& r) {
   return std::string(optim::ToString(r.status)) +
          (r.backend_message.empty() ? "" : " (" + r.backend_message + ")");
@@ -97,6 +108,12 @@ RankMinResult MinimizeRankNonconvexFrom(const HybridSpec& spec, const Eigen::Vec
   const int n = s.dofs(), nb = static_cast<int>(B.cols()), ne = static_cast<int>(c.c0.cols());
   const int m = nb + ne;
   const Eigen::VectorXd lo = s.Lower(), range = s.Upper() - s.Lower();
+  if (!FiniteData(c, scales)) {
+    RankMinResult bad;
+    bad.status = kNotFinite;
+    bad.x = bad.x_start = x0.cwiseMax(s.Lower()).cwiseMin(s.Upper());
+    return bad;
+  }
   auto X_of = [&](const Eigen::VectorXd& v) {
     const Eigen::VectorXd x = lo + range.cwiseProduct(v.head(nx));
     return RankMatrix(B, c, scales, x);
@@ -212,6 +229,12 @@ RankMinResult MinimizeRankTrace(const HybridSpec& spec, const RankMinOptions& op
   const int n = s.dofs(), nb = static_cast<int>(B.cols()), ne = static_cast<int>(c.c0.cols());
   const int m = nb + ne, size = n + m;
   const Eigen::VectorXd lo = s.Lower(), range = s.Upper() - s.Lower();
+  if (!FiniteData(c, scales) || !range.allFinite()) {
+    RankMinResult bad;
+    bad.status = kNotFinite;
+    bad.x = bad.x_start = lo;
+    return bad;
+  }
 
   optim::Problem p;
   optim::LinearMatrixInequality lmi;
@@ -247,6 +270,14 @@ RankMinResult MinimizeRankTrace(const HybridSpec& spec, const RankMinOptions& op
         lmi.vars.push_back(v);
         lmi.F.push_back(std::move(F));
       }
+  }
+  bool finite = lmi.F0.allFinite();
+  for (const auto& F : lmi.F) finite = finite && F.allFinite();
+  if (!finite) {
+    RankMinResult bad;
+    bad.status = kNotFinite;
+    bad.x = bad.x_start = lo;
+    return bad;
   }
   p.AddLmi(std::move(lmi));
   Eigen::VectorXd cvec = Eigen::VectorXd::Zero(p.num_variables());

@@ -121,7 +121,7 @@ HybridSpec ReadSpec(const io::Project& p, const io::JsonReader& s, const Setting
   if (in.Has("clamped")) h.clamped = Dofs(in.Reader("clamped"), h.dofs());
   if (with_actuators) h.actuators = Dofs(in.Reader("actuators"), h.dofs());
   else h.actuators = {h.clamped.empty() || h.clamped[0] != 0 ? 0 : 1};  // checked per N_B
-  h.Validate(s.path());
+  h.Validate(s.path(), "entries");
   return h;
 }
 

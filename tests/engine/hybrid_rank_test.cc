@@ -81,6 +81,19 @@ TEST(HybridRank, TraceHeuristicIsTwiceTheNuclearNorm) {
   EXPECT_LT(nuclear, X0.jacobiSvd().singularValues().sum());
 }
 
+TEST(HybridRank, OverflowingDataIsAStatusNotABackendCall) {
+  // A mass of 1e308 kg is finite, but ω²M u overflows: neither backend may see the NaN (CSDP ends
+  // the process on some numerical failures; found by ProjectInput.DamagedExamplesNeverCrash).
+  HybridSpec s = FiveDof();
+  s.M(0, 0) = 1e308;
+  const RankMinResult a2 = MinimizeRankTrace(s);
+  EXPECT_FALSE(a2.ok);
+  EXPECT_NE(a2.status.find("overflow"), std::string::npos) << a2.status;
+  const RankMinResult a1 = MinimizeRankNonconvex(s, InitialGuess::kZero);
+  EXPECT_FALSE(a1.ok);
+  EXPECT_NE(a1.status.find("overflow"), std::string::npos) << a1.status;
+}
+
 TEST(HybridRank, ThirtyDofAtFiveActuators) {
   // §7.4.2 at N_B = 5: both algorithms widen the subspace well beyond the original cosine.
   const SweepResult sw = SweepActuators(ThirtyDof(5), {5});

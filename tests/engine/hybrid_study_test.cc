@@ -83,6 +83,10 @@ TEST(HybridStudy, BadSettingsAreRefusedWithThePathAndReason) {
   ExpectRefused("{" + el + R"(, "actuators": [0, 1], "clamped": [1],
                     "targets": [{"name": "a", "frequency_hz": 30, "entries": [1, 0, 0.2]}]})",
                 "studies[0].settings.actuators[1]", "dof 1 is clamped");
+  // A desired vector that moves a clamped dof.
+  ExpectRefused("{" + el + R"(, "actuators": [0], "clamped": [1],
+                    "targets": [{"name": "a", "frequency_hz": 30, "entries": [1, 0.5, 0.2]}]})",
+                "studies[0].settings.targets[0].entries[1]", "0 (dof 1 is clamped)");
   // A target entry that is not a number (hybrid needs the complete vector).
   ExpectRefused("{" + el + R"(, "actuators": [0],
                     "targets": [{"name": "a", "frequency_hz": 30, "entries": [1, {"bounds": [0, 1]}, 0.2]}]})",
