@@ -7,7 +7,9 @@
 // (figure 6.4) with the region shaded.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "poles/closed_loop_response.h"
 #include "poles/pole_placement.h"
 #include "study/registry.h"
 
@@ -38,6 +40,9 @@ const SettingsSchema& Schema() {
         .Ref("thesis B eq. (6.9), (6.24)");
     s.Add("margin", SettingKind::kNonNegative).Default(0.0).Unit("rad/s")
         .Doc("distance each free pole keeps from the region boundary (0: 1e-4 x the largest open-loop |pole|)");
+    s.Add("output_dof", SettingKind::kInteger).Range(0, 1e9).DefaultText("input_dof, else the largest entry of b")
+        .Doc("free dof (from 0) whose displacement the open- and closed-loop frequency and impulse responses show "
+             "(input r through b: M q'' + (C + b f')q' + (K + b g')q = b r)");
     s.Add("rayleigh", SettingKind::kNumbers).DefaultText("none")
         .Doc("[alpha, beta]: adds alpha M + beta K to the model's damping matrix");
     return s;
@@ -50,13 +55,14 @@ struct Setup {
   poles::CVec targets;
   poles::RegionSpec region;
   poles::PlacementOptions options;
+  long output_dof = 0;
 };
 
 Setup Build(const io::Project& p, const io::JsonReader& s) {
   if (!p.model.IsStructural())
     throw InputError(s.path(), "a structural (lumped or beam) model for a pole_placement study",
                      "model type \"" + std::string(ToString(p.model.kind)) + "\"");
-  s.RejectUnknownKeys({"targets", "b", "input_dof", "region", "margin", "rayleigh"});
+  s.RejectUnknownKeys({"targets", "b", "input_dof", "output_dof", "region", "margin", "rayleigh"});
   const model::StructuralAnalysis& a = p.model.Analysis();
   Setup out;
   out.sys.M = MatrixXd(a.matrices.M);
@@ -76,6 +82,17 @@ Setup Build(const io::Project& p, const io::JsonReader& s) {
     if (static_cast<double>(j) != d.Number()) d.Fail("an integer dof index");
     out.sys.b = VectorXd::Zero(n);
     out.sys.b[j] = 1.0;
+    out.output_dof = j;
+  }
+  if (s.Has("b")) {
+    Eigen::Index largest = 0;
+    out.sys.b.cwiseAbs().maxCoeff(&largest);
+    out.output_dof = static_cast<long>(largest);
+  }
+  if (s.Has("output_dof")) {
+    const io::JsonReader d = s.Required("output_dof");
+    out.output_dof = static_cast<long>(d.NumberInRange(0, static_cast<double>(n - 1)));
+    if (static_cast<double>(out.output_dof) != d.Number()) d.Fail("an integer dof index");
   }
   const io::JsonReader t = s.Required("targets");
   if (t.ArraySize() == 0) t.Fail("at least one target pole");
@@ -201,6 +218,76 @@ Figure PoleMap(const poles::PlacementResult& res, const poles::RegionSpec& regio
   return f;
 }
 
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+Series Curve(const std::vector<double>& x, const std::vector<double>& y, const std::string& label, int color,
+             LineStyle style) {
+  Series c;
+  c.label = label;
+  c.x = x;
+  c.y = y;
+  c.color = color;
+  c.style = style;
+  return c;
+}
+
+// Open vs closed loop at the output dof, r -> q_j (input r through b like the control force).
+Figure FrequencyResponseFigure(const poles::FeedbackResponses& fr) {
+  Figure f;
+  f.name = "frequency_response";
+  f.title = "Frequency response r -> q" + std::to_string(fr.output_dof) + ", open vs closed loop";
+  Panel mag;
+  mag.x_label = "frequency [rad/s]";
+  mag.y_label = "|q/r| [dB re 1 m/N]";
+  mag.x_scale = AxisScale::kLog10;
+  mag.y_unit = AxisUnit::kDecibel;
+  mag.series.push_back(Curve(fr.omega, fr.open_db, "open loop", 0, LineStyle::kDashed));
+  mag.series.push_back(Curve(fr.omega, fr.closed_db, "closed loop", 3, LineStyle::kSolid));
+  Panel ph = mag;
+  ph.y_label = "phase [deg]";
+  ph.y_unit = AxisUnit::kDegree;
+  ph.legend = false;
+  ph.series[0].y = fr.open_phase;
+  ph.series[1].y = fr.closed_phase;
+  f.panels.push_back(std::move(mag));
+  f.panels.push_back(std::move(ph));
+  return f;
+}
+
+// Impulse r = delta(t): the closed loop decays at the slowest closed-loop pole's rate; the open
+// loop (often far slower, or growing with a rigid-body mode) in a panel of its own.
+Figure ImpulseResponseFigure(const poles::FeedbackResponses& fr) {
+  Figure f;
+  f.name = "impulse_response";
+  f.title = "Impulse response r = delta(t) -> q" + std::to_string(fr.output_dof);
+  Panel cl;
+  cl.title = "closed loop (slowest decay rate " + Num(fr.slowest_decay_rate) + " 1/s)";
+  cl.x_label = "time [s]";
+  cl.y_label = "q [m] per 1 N s";
+  cl.series.push_back(Curve(fr.t, fr.closed_impulse, "closed loop", 3, LineStyle::kSolid));
+  std::vector<double> env_hi, env_lo;
+  double peak = 0.0;
+  for (double v : fr.closed_impulse) peak = std::max(peak, std::abs(v));
+  if (fr.slowest_decay_rate > 0.0) {
+    for (double t : fr.t) env_hi.push_back(peak * std::exp(-fr.slowest_decay_rate * t));
+    for (double v : env_hi) env_lo.push_back(-v);
+    cl.series.push_back(Curve(fr.t, env_hi, "exp(-sigma t) envelope", 7, LineStyle::kDotted));
+    cl.series.push_back(Curve(fr.t, env_lo, "", 7, LineStyle::kDotted));
+  }
+  Panel ol;
+  ol.title = "open loop";
+  ol.x_label = cl.x_label;
+  ol.y_label = cl.y_label;
+  ol.series.push_back(Curve(fr.t, fr.open_impulse, "open loop", 0, LineStyle::kSolid));
+  f.panels.push_back(std::move(cl));
+  f.panels.push_back(std::move(ol));
+  return f;
+}
+
 StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& control) {
   StudyResult r;
   const io::JsonReader s(study.settings, study.path + ".settings");
@@ -252,6 +339,24 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.tables.emplace_back("K", MatrixTable(setup.sys.K));
   r.tables.emplace_back("b", VectorTable(setup.sys.b, "b"));
   r.figures.push_back(PoleMap(res, setup.region));
+  if (control.Cancelled()) {
+    r.status = StudyStatus::kCancelled;
+    r.message = "cancelled before the closed-loop responses";
+    return r;
+  }
+  control.Report(0.8, "closed-loop frequency and impulse responses");
+  poles::ResponseOptions ro;
+  ro.output_dof = setup.output_dof;
+  const poles::FeedbackResponses fr =
+      poles::ComputeFeedbackResponses(setup.sys, res.f, res.g, res.closed_loop, ro, s.path());
+  if (!fr.message.empty()) r.log.push_back(fr.message);
+  r.Set("output_dof", static_cast<double>(fr.output_dof));
+  r.Set("frf_peak_open", fr.open_peak);
+  r.Set("frf_peak_closed", fr.closed_peak);
+  r.Set("frf_check", fr.frf_check);
+  r.Set("slowest_decay_rate", fr.slowest_decay_rate);
+  r.figures.push_back(FrequencyResponseFigure(fr));
+  r.figures.push_back(ImpulseResponseFigure(fr));
   control.Report(1.0, "done");
   return r;
 }
@@ -262,7 +367,7 @@ StudyType PolePlacementStudyType() {
   StudyType t;
   t.type = "pole_placement";
   t.description = "Receptance partial pole placement with the free poles in an LMI region (thesis B ch. 6)";
-  t.figures = {"pole_map"};
+  t.figures = {"pole_map", "frequency_response", "impulse_response"};
   t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { Build(p, s); };
   t.run = Run;

@@ -34,6 +34,16 @@ void ExpectExample(const std::string& file) {
   }
   ASSERT_NE(r.FindFigure("pole_map"), nullptr);
   EXPECT_EQ(r.FindFigure("pole_map")->panels[0].regions.size(), 1u);
+  // Closed-loop responses (r through b, output q at output_dof): both routes agree, the
+  // assigned damping lowers the peak, the time span is 8 time constants of the slowest pole.
+  for (const char* name : {"frequency_response", "impulse_response"}) {
+    ASSERT_NE(r.FindFigure(name), nullptr) << name;
+    ASSERT_EQ(r.FindFigure(name)->panels.size(), 2u) << name;
+  }
+  EXPECT_LE(*r.Find("frf_check"), 1e-8);
+  EXPECT_LT(*r.Find("frf_peak_closed"), *r.Find("frf_peak_open"));
+  const Series& impulse = r.FindFigure("impulse_response")->panels[0].series[0];
+  EXPECT_NEAR(impulse.x.back(), 8.0 / *r.Find("slowest_decay_rate"), 1e-9 * impulse.x.back());
   for (const auto& l : r.log) std::cout << file << ": " << l << "\n";
   std::cout << file << ": residual " << *r.Find("assigned_residual_max") << ", margin "
             << *r.Find("free_pole_margin_min") << ", |f| " << *r.Find("gain_norm_f") << ", |g| "
@@ -64,6 +74,8 @@ TEST(PolesStudy, BadSettingsNameThePath) {
   EXPECT_NE(m2.find("studies[0].settings.region[0].type"), std::string::npos) << m2;
   const std::string m3 = message(R"({"b": [1, 0, 0], "targets": [[-1, 2], [-1, -2]]})");
   EXPECT_NE(m3.find("studies[0].settings.b"), std::string::npos) << m3;
+  const std::string m4 = message(R"({"input_dof": 0, "output_dof": 2, "targets": [[-1, 2], [-1, -2]]})");
+  EXPECT_NE(m4.find("studies[0].settings.output_dof"), std::string::npos) << m4;
 }
 
 TEST(PolesStudy, NonSelfConjugateTargetsAreAnErrorStatus) {
