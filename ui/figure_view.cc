@@ -20,6 +20,7 @@ plot::Marker ToMarker(MarkerShape m) {
     case MarkerShape::kSquare: return plot::Marker::kSquare;
     case MarkerShape::kDiamond: return plot::Marker::kDiamond;
     case MarkerShape::kCross: return plot::Marker::kCross;
+    case MarkerShape::kRing: return plot::Marker::kRing;
     default: return plot::Marker::kCircle;
   }
 }
@@ -99,7 +100,7 @@ std::vector<plot::PlotInfo> DrawFigure(const Figure& fig, ImVec2 size, bool inte
         plot::PlotBars(s.label.c_str(), s.x.data(), s.y.data(), count, 0.8, spec);
       } else if (s.kind == SeriesKind::kMarkers) {
         spec.marker = ToMarker(s.marker);
-        spec.marker_size = s.marker == MarkerShape::kCross ? 5.0f : 4.0f;
+        spec.marker_size = s.marker == MarkerShape::kCross ? 5.0f : s.marker == MarkerShape::kRing ? 7.5f : 4.0f;
         plot::PlotScatter(s.label.c_str(), s.x.data(), s.y.data(), count, spec);
       } else {
         if (s.kind == SeriesKind::kLineMarkers) spec.marker = ToMarker(s.marker);

@@ -17,8 +17,9 @@ enum class AxisUnit { kPlain, kDecibel, kDegree, kInteger };
 enum class SeriesKind { kLine, kMarkers, kLineMarkers, kBars };
 enum class LineStyle { kSolid, kDashed, kDotted };
 /// Marker of kMarkers / kLineMarkers series (a pole–zero map draws poles as crosses, zeros as
-/// circles).
-enum class MarkerShape { kCircle, kSquare, kDiamond, kCross };
+/// circles). kRing is a hollow circle, larger than the filled markers: drawn after them it
+/// leaves a marker at the same point visible (desired poles over the closed-loop ones).
+enum class MarkerShape { kCircle, kSquare, kDiamond, kCross, kRing };
 
 struct Series {
   std::string label;

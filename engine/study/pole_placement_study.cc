@@ -11,6 +11,7 @@
 
 #include "poles/closed_loop_response.h"
 #include "poles/pole_placement.h"
+#include "study/pole_map.h"
 #include "study/registry.h"
 
 namespace ew {
@@ -140,84 +141,6 @@ Table VectorTable(const VectorXd& v, const char* name) {
   return t;
 }
 
-// The y-interval of the region at abscissa x (empty: lo > hi); custom parts are not shaded.
-std::pair<double, double> RegionSlice(const poles::RegionSpec& region, double x, double ymax) {
-  double lo = -ymax, hi = ymax;
-  for (const auto& part : region.parts) {
-    if (part.name == "half_plane") {
-      if (!(x < -0.5 * part.R(0, 0))) return {1, -1};
-    } else if (part.name == "sector") {
-      const double sphi = part.S(0, 0), cphi = part.S(1, 0);
-      if (!(x < 0)) return {1, -1};
-      const double w = -x * sphi / cphi;
-      lo = std::max(lo, -w);
-      hi = std::min(hi, w);
-    } else if (part.name == "strip") {
-      const double w = -0.5 * part.R(0, 0);
-      lo = std::max(lo, -w);
-      hi = std::min(hi, w);
-    } else if (part.name == "disk") {
-      const double r = -part.R(0, 0), c = -part.R(0, 1);
-      const double h = r * r - (x - c) * (x - c);
-      if (h <= 0) return {1, -1};
-      lo = std::max(lo, -std::sqrt(h));
-      hi = std::min(hi, std::sqrt(h));
-    }
-  }
-  return {lo, hi};
-}
-
-Figure PoleMap(const poles::PlacementResult& res, const poles::RegionSpec& region) {
-  Figure f;
-  f.name = "pole_map";
-  f.title = "Open-loop, desired and closed-loop poles (thesis B figure 6.4)";
-  Panel panel;
-  panel.x_label = "Re [rad/s]";
-  panel.y_label = "Im [rad/s]";
-  auto series = [](const poles::CVec& z, const char* label, MarkerShape m, int color) {
-    Series s;
-    s.label = label;
-    s.kind = SeriesKind::kMarkers;
-    s.marker = m;
-    s.color = color;
-    for (long i = 0; i < z.size(); ++i) s.x.push_back(z[i].real()), s.y.push_back(z[i].imag());
-    return s;
-  };
-  double xmin = 0, xmax = 0, ymax = 1;
-  for (const poles::CVec* z : {&res.open_loop, &res.desired, &res.closed_loop})
-    for (long i = 0; i < z->size(); ++i) {
-      xmin = std::min(xmin, (*z)[i].real());
-      xmax = std::max(xmax, (*z)[i].real());
-      ymax = std::max(ymax, std::abs((*z)[i].imag()));
-    }
-  const double span = std::max(xmax - xmin, 1e-3 * ymax);
-  xmin -= 0.1 * span;
-  xmax += 0.1 * span;
-  ymax *= 1.1;
-  if (!region.parts.empty()) {
-    ShadedRegion sh;
-    sh.label = "region " + region.Describe();
-    sh.color = 2;
-    const int steps = 400;
-    for (int i = 0; i <= steps; ++i) {
-      const double x = xmin + (xmax - xmin) * i / steps;
-      const auto [lo, hi] = RegionSlice(region, x, ymax);
-      if (lo > hi) continue;  // LMI regions are convex: the shaded abscissae are one interval
-      sh.x.push_back(x);
-      sh.y_low.push_back(lo);
-      sh.y_high.push_back(hi);
-    }
-    if (!sh.x.empty()) panel.regions.push_back(std::move(sh));
-  }
-  panel.series.push_back(series(res.open_loop, "open loop", MarkerShape::kCross, 0));
-  panel.series.push_back(series(res.desired, "desired", MarkerShape::kCircle, 1));
-  panel.series.push_back(series(res.closed_loop, "closed loop", MarkerShape::kDiamond, 3));
-  panel.x_limits = std::make_pair(xmin, xmax);
-  panel.y_limits = std::make_pair(-ymax, ymax);
-  f.panels.push_back(std::move(panel));
-  return f;
-}
-
 std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -338,7 +261,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.tables.emplace_back("C", MatrixTable(setup.sys.C));
   r.tables.emplace_back("K", MatrixTable(setup.sys.K));
   r.tables.emplace_back("b", VectorTable(setup.sys.b, "b"));
-  r.figures.push_back(PoleMap(res, setup.region));
+  r.figures.push_back(PoleMapFigure(res.open_loop, res.desired, res.closed_loop, setup.region));
   if (control.Cancelled()) {
     r.status = StudyStatus::kCancelled;
     r.message = "cancelled before the closed-loop responses";

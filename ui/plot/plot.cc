@@ -195,6 +195,7 @@ void DrawMarker(ImDrawList* dl, ImVec2 p, Marker m, float s, ImU32 col) {
       dl->AddQuadFilled(ImVec2(p.x, p.y - s * 1.3f), ImVec2(p.x + s * 1.3f, p.y),
                         ImVec2(p.x, p.y + s * 1.3f), ImVec2(p.x - s * 1.3f, p.y), col);
       break;
+    case Marker::kRing: dl->AddCircle(p, s, col, 16, 2.0f); break;
     case Marker::kCross:
       dl->AddLine(ImVec2(p.x - s, p.y - s), ImVec2(p.x + s, p.y + s), col, 1.5f);
       dl->AddLine(ImVec2(p.x - s, p.y + s), ImVec2(p.x + s, p.y - s), col, 1.5f);

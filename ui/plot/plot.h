@@ -28,7 +28,7 @@ enum class Scale { kLinear, kLog10 };
 /// iterations: ticks only at whole numbers).
 enum class Unit { kPlain, kDecibel, kDegree, kInteger };
 enum class LineStyle { kSolid, kDashed, kDotted };
-enum class Marker { kNone, kCircle, kSquare, kDiamond, kCross };
+enum class Marker { kNone, kCircle, kSquare, kDiamond, kCross, kRing };  // kRing: hollow circle
 
 enum PlotFlags_ {
   kPlotFlags_None = 0,
