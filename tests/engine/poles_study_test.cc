@@ -2,6 +2,8 @@
 // carries the documented quantities, tables and figure, and bad settings name their JSON path.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "core/input_error.h"
@@ -85,6 +87,31 @@ TEST(PolesStudy, NonSelfConjugateTargetsAreAnErrorStatus) {
   const StudyResult r = RunStudy(p, p.studies[0], {});
   EXPECT_EQ(r.status, StudyStatus::kError);
   EXPECT_NE(r.message.find("not self-conjugate"), std::string::npos) << r.message;
+}
+
+TEST(PolesStudy, UncontrollablePoleIsAnErrorStatusWithTheReason) {
+  // M = diag(1, 2), K = [200 -100; -100 100]: the mode of ω² = (500 - √170000)/4 is
+  // φ = {1, (200 - ω²)/100}; a force b ⟂ φ cannot move its poles (rank test (6.2)).
+  const double w2 = (500.0 - std::sqrt(170000.0)) / 4.0, phi2 = (200.0 - w2) / 100.0;
+  char settings[200];
+  std::snprintf(settings, sizeof settings, R"({"b": [%.17g, -1], "targets": [[-1, 20], [-1, -20]]})", phi2);
+  io::Project p = ew::ParseProject(Project(settings), "t.json");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  EXPECT_EQ(r.status, StudyStatus::kError);
+  EXPECT_NE(r.message.find("is uncontrollable (rank condition (6.2) fails"), std::string::npos) << r.message;
+}
+
+TEST(PolesStudy, ARegionThatCannotHoldTheFreePolesIsAnErrorStatusWithTheReason) {
+  // |z| < 1 and Re z < -10 have no point in common: the SDP (6.17)-(6.18) is infeasible.
+  io::Project p = ew::ParseProject(
+      Project(R"({"input_dof": 0, "targets": [[-1, 20], [-1, -20]], "region": [{"type": "disk", "center": 0, "radius": 1},
+               {"type": "half_plane", "alpha": 10}]})"),
+      "t.json");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  EXPECT_EQ(r.status, StudyStatus::kError);
+  EXPECT_NE(r.message.find("has no solution with X >= I for the region |z - 0| < 1 and Re(z) < -10"), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.message.find("the free poles cannot be placed there"), std::string::npos) << r.message;
 }
 
 }  // namespace
