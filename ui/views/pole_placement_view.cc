@@ -2,8 +2,9 @@
 // (largest relative characteristic residual at the assigned poles, free poles' region membership
 // and smallest margin), the gain norms against the minimum-norm particular gain, the SDP's
 // status, and the poles table in Table 6.2's layout (open loop, desired, closed loop, residual,
-// margin of each free pole). Registered as the "Poles" tab; the pole map (figure 6.4, region
-// shaded) is the study's figure (generic tab).
+// margin of each free pole), the closed-loop responses' summary. Registered as the "Poles" tab;
+// the pole map (figure 6.4, region shaded) and the responses are the study's figures (generic
+// tab); the specification is edited in the panel (pole_placement_panel.cc).
 #include <imgui.h>
 
 #include <string>
@@ -13,12 +14,6 @@
 namespace ew::ui {
 
 namespace {
-
-const Table* FindPolesTable(const StudyResult& r, const std::string& name) {
-  for (const auto& [n, t] : r.tables)
-    if (n == name) return &t;
-  return nullptr;
-}
 
 void DrawPolesSummary(const StudyResult& r) {
   ImGui::TextWrapped("u = -f'q' - g'q; p poles assigned exactly by the receptance method (thesis B eq. (6.4)-(6.7)), "
@@ -34,8 +29,17 @@ void DrawPolesSummary(const StudyResult& r) {
   const double* k0 = r.Find("gain_norm_min_norm_particular");
   if (f && g) ImGui::Text("|f| = %.6g N s/m, |g| = %.6g N/m", *f, *g);
   if (k0) ImGui::Text("minimum-norm particular gain |(f0, g0)| = %.6g", *k0);
+  const double* out = r.Find("output_dof");
+  const double* po = r.Find("frf_peak_open");
+  const double* pc = r.Find("frf_peak_closed");
+  const double* sd = r.Find("slowest_decay_rate");
+  const double* fc = r.Find("frf_check");
+  if (out && po && pc && sd && fc)
+    ImGui::TextWrapped("closed-loop responses (r through b, output dof %.0f): peak |q/r| %.4g -> %.4g m/N, slowest "
+                       "decay rate %.4g 1/s; receptance vs state-space FRF: largest relative difference %.3g",
+                       *out, *po, *pc, *sd, *fc);
   for (const auto& line : r.log) ImGui::TextWrapped("%s", line.c_str());
-  const Table* t = FindPolesTable(r, "poles");
+  const Table* t = r.FindTable("poles");
   if (!t) return;
   ImGui::Separator();
   ImGui::TextUnformatted("Poles (Table 6.2 layout)");
