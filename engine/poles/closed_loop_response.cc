@@ -55,6 +55,11 @@ FeedbackResponses ComputeFeedbackResponses(const SecondOrderSystem& sys, const V
   const lti::StateSpace open = lti::Balanced(FeedbackStateSpace(sys, zero, zero, j));
   const lti::StateSpace closed = lti::Balanced(FeedbackStateSpace(sys, f, g, j));
   const CVec open_poles = OpenLoopPoles(sys);
+  double open_growth = 0.0;
+  for (long i = 0; i < open_poles.size(); ++i) open_growth = std::max(open_growth, open_poles(i).real());
+  if (open_growth > 0.0)
+    out.message = "the open loop is unstable (a pole with Re = " + std::to_string(open_growth) +
+                  " 1/s): its frequency response is H(jw)b, not a steady state, and its impulse response grows; ";
 
   // Frequency grid over every nonzero pole magnitude of both loops (a decade margin each side
   // would mostly show the static and mass lines; a factor 5 keeps the resonances readable).
@@ -112,7 +117,7 @@ FeedbackResponses ComputeFeedbackResponses(const SecondOrderSystem& sys, const V
       t_final = std::min(8.0 / out.slowest_decay_rate, 1e4);
     } else {
       t_final = 20.0 * 2.0 * M_PI / wmin;  // ten periods of the slowest mode, twice
-      out.message = "the closed loop is not asymptotically stable (slowest decay rate " +
+      out.message += "the closed loop is not asymptotically stable (slowest decay rate " +
                     std::to_string(out.slowest_decay_rate) + " 1/s): time span from the slowest mode";
     }
   }
@@ -131,6 +136,8 @@ FeedbackResponses ComputeFeedbackResponses(const SecondOrderSystem& sys, const V
   }
   out.t.reserve(samples + 1);
   for (int k = 0; k <= samples; ++k) out.t.push_back(k * h);
+  if (out.message.size() >= 2 && out.message.compare(out.message.size() - 2, 2, "; ") == 0)
+    out.message.resize(out.message.size() - 2);
   return out;
 }
 

@@ -49,7 +49,7 @@ struct FeedbackResponses {
   long output_dof = 0;
   // Frequency response at the output, r → q_j (receptance route).
   std::vector<double> omega;                      // rad/s
-  std::vector<double> open_db, closed_db;         // 20 log10 |q_j / r| [dB re 1 m/N]
+  std::vector<double> open_db, closed_db;         // 20 log10 |q_j / r| [dB re 1 m/N, or rad/(N m)]
   std::vector<double> open_phase, closed_phase;   // deg, unwrapped
   double frf_check = 0.0;  // max relative |lti − receptance formula| over the grid, both loops
   double open_peak = 0.0, closed_peak = 0.0;      // largest |q_j / r| on the grid [m/N]
@@ -58,7 +58,7 @@ struct FeedbackResponses {
   std::vector<double> open_impulse, closed_impulse;  // q_j(t) [m]
   /// min over the closed-loop poles of −Re λ [1/s]: the rate the closed-loop response decays at.
   double slowest_decay_rate = 0.0;
-  std::string message;
+  std::string message;  // an unstable open or closed loop (empty otherwise)
 };
 
 /// Frequency and impulse responses, open vs closed loop, at `options.output_dof`; the

@@ -165,7 +165,7 @@ Figure FrequencyResponseFigure(const poles::FeedbackResponses& fr) {
   f.title = "Frequency response r -> q" + std::to_string(fr.output_dof) + ", open vs closed loop";
   Panel mag;
   mag.x_label = "frequency [rad/s]";
-  mag.y_label = "|q/r| [dB re 1 m/N]";
+  mag.y_label = "|q/r| [dB re 1 m/N or rad/(N m)]";
   mag.x_scale = AxisScale::kLog10;
   mag.y_unit = AxisUnit::kDecibel;
   mag.series.push_back(Curve(fr.omega, fr.open_db, "open loop", 0, LineStyle::kDashed));
@@ -190,7 +190,7 @@ Figure ImpulseResponseFigure(const poles::FeedbackResponses& fr) {
   Panel cl;
   cl.title = "closed loop (slowest decay rate " + Num(fr.slowest_decay_rate) + " 1/s)";
   cl.x_label = "time [s]";
-  cl.y_label = "q [m] per 1 N s";
+  cl.y_label = "q [m or rad] per unit impulse";
   cl.series.push_back(Curve(fr.t, fr.closed_impulse, "closed loop", 3, LineStyle::kSolid));
   std::vector<double> env_hi, env_lo;
   double peak = 0.0;
