@@ -2,6 +2,8 @@
 // carries the documented quantities, tables and figure, and bad settings name their JSON path.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "core/input_error.h"
@@ -34,6 +36,16 @@ void ExpectExample(const std::string& file) {
   }
   ASSERT_NE(r.FindFigure("pole_map"), nullptr);
   EXPECT_EQ(r.FindFigure("pole_map")->panels[0].regions.size(), 1u);
+  // Closed-loop responses (r through b, output q at output_dof): both routes agree, the
+  // assigned damping lowers the peak, the time span is 8 time constants of the slowest pole.
+  for (const char* name : {"frequency_response", "impulse_response"}) {
+    ASSERT_NE(r.FindFigure(name), nullptr) << name;
+    ASSERT_EQ(r.FindFigure(name)->panels.size(), 2u) << name;
+  }
+  EXPECT_LE(*r.Find("frf_check"), 1e-8);
+  EXPECT_LT(*r.Find("frf_peak_closed"), *r.Find("frf_peak_open"));
+  const Series& impulse = r.FindFigure("impulse_response")->panels[0].series[0];
+  EXPECT_NEAR(impulse.x.back(), 8.0 / *r.Find("slowest_decay_rate"), 1e-9 * impulse.x.back());
   for (const auto& l : r.log) std::cout << file << ": " << l << "\n";
   std::cout << file << ": residual " << *r.Find("assigned_residual_max") << ", margin "
             << *r.Find("free_pole_margin_min") << ", |f| " << *r.Find("gain_norm_f") << ", |g| "
@@ -64,6 +76,8 @@ TEST(PolesStudy, BadSettingsNameThePath) {
   EXPECT_NE(m2.find("studies[0].settings.region[0].type"), std::string::npos) << m2;
   const std::string m3 = message(R"({"b": [1, 0, 0], "targets": [[-1, 2], [-1, -2]]})");
   EXPECT_NE(m3.find("studies[0].settings.b"), std::string::npos) << m3;
+  const std::string m4 = message(R"({"input_dof": 0, "output_dof": 2, "targets": [[-1, 2], [-1, -2]]})");
+  EXPECT_NE(m4.find("studies[0].settings.output_dof"), std::string::npos) << m4;
 }
 
 TEST(PolesStudy, NonSelfConjugateTargetsAreAnErrorStatus) {
@@ -73,6 +87,31 @@ TEST(PolesStudy, NonSelfConjugateTargetsAreAnErrorStatus) {
   const StudyResult r = RunStudy(p, p.studies[0], {});
   EXPECT_EQ(r.status, StudyStatus::kError);
   EXPECT_NE(r.message.find("not self-conjugate"), std::string::npos) << r.message;
+}
+
+TEST(PolesStudy, UncontrollablePoleIsAnErrorStatusWithTheReason) {
+  // M = diag(1, 2), K = [200 -100; -100 100]: the mode of ω² = (500 - √170000)/4 is
+  // φ = {1, (200 - ω²)/100}; a force b ⟂ φ cannot move its poles (rank test (6.2)).
+  const double w2 = (500.0 - std::sqrt(170000.0)) / 4.0, phi2 = (200.0 - w2) / 100.0;
+  char settings[200];
+  std::snprintf(settings, sizeof settings, R"({"b": [%.17g, -1], "targets": [[-1, 20], [-1, -20]]})", phi2);
+  io::Project p = ew::ParseProject(Project(settings), "t.json");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  EXPECT_EQ(r.status, StudyStatus::kError);
+  EXPECT_NE(r.message.find("is uncontrollable (rank condition (6.2) fails"), std::string::npos) << r.message;
+}
+
+TEST(PolesStudy, ARegionThatCannotHoldTheFreePolesIsAnErrorStatusWithTheReason) {
+  // |z| < 1 and Re z < -10 have no point in common: the SDP (6.17)-(6.18) is infeasible.
+  io::Project p = ew::ParseProject(
+      Project(R"({"input_dof": 0, "targets": [[-1, 20], [-1, -20]], "region": [{"type": "disk", "center": 0, "radius": 1},
+               {"type": "half_plane", "alpha": 10}]})"),
+      "t.json");
+  const StudyResult r = RunStudy(p, p.studies[0], {});
+  EXPECT_EQ(r.status, StudyStatus::kError);
+  EXPECT_NE(r.message.find("has no solution with X >= I for the region |z - 0| < 1 and Re(z) < -10"), std::string::npos)
+      << r.message;
+  EXPECT_NE(r.message.find("the free poles cannot be placed there"), std::string::npos) << r.message;
 }
 
 }  // namespace
