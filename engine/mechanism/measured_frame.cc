@@ -121,21 +121,37 @@ Eigen::VectorXd ModelFromNodal(const LinearizedMechanism& lin, const Eigen::Vect
   return z;
 }
 
-ChannelFit FitChannels(const LinearizedMechanism& lin, const std::vector<Channel>& channels, const std::string& where) {
+ChannelFit FitChannels(const LinearizedMechanism& lin, const std::vector<Channel>& channels, const std::string& where,
+                       bool inextensible) {
   const long n = lin.size();
   Eigen::MatrixXd Phi(static_cast<long>(channels.size()), NodalCount(lin));
   for (size_t c = 0; c < channels.size(); ++c) Phi.row(static_cast<long>(c)) = ChannelRow(lin, channels[c]);
   ChannelFit f;
-  f.observe = Phi * NodalFromModel(lin);
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(f.observe);
+  const Eigen::MatrixXd T = NodalFromModel(lin);
+  f.observe = Phi * T;
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);  // the coordinates the fit may use
+  if (inextensible) {
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(static_cast<long>(lin.elements.size()), NodalCount(lin));
+    for (size_t k = 0; k < lin.elements.size(); ++k) {
+      const Element& e = lin.elements[k];
+      const double co = std::cos(e.angle), si = std::sin(e.angle);
+      const Node &na = lin.nodes[e.a], &nb = lin.nodes[e.b];
+      C(k, na.x) -= co, C(k, na.y) -= si, C(k, nb.x) += co, C(k, nb.y) += si;  // u_b − u_a, element frame
+    }
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(C * T);
+    lu.setThreshold(1e-10);
+    N = lu.kernel();
+  }
+  const Eigen::MatrixXd ON = f.observe * N;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(ON);
   cod.setThreshold(1e-10);
-  f.rank = cod.rank();
-  if (f.rank < n)
+  f.rank = cod.rank() + (n - N.cols());
+  if (cod.rank() < N.cols())
     throw InputError(where, "measured channels that determine all " + std::to_string(n) +
                                 " coordinates of the linearized mechanism (§5.5.2: at least two transverse points per "
                                 "element, spread along it, and an axial one per link)",
                      std::to_string(channels.size()) + " channels determining " + std::to_string(f.rank));
-  f.fit = cod.pseudoInverse();
+  f.fit = N * cod.pseudoInverse();
   return f;
 }
 

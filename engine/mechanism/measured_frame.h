@@ -66,6 +66,15 @@ struct ChannelFit {
 };
 /// Throws InputError at `where` when the channels do not determine all n model coordinates
 /// (naming how many they determine).
-ChannelFit FitChannels(const LinearizedMechanism& lin, const std::vector<Channel>& channels, const std::string& where);
+///
+/// `inextensible`: the fit assumes links that do not stretch (the axial elongation of every
+/// element is 0, one linear constraint each): z = N w over the null space N of those rows. A few
+/// transverse sensors then determine the shape (thesis B figure 5.5 has 2 axial readings of 21,
+/// which cannot determine the axial dofs of 9 elements otherwise), and reading noise no longer
+/// enters the axial stiffness E·A/l, 4 orders above the bending one (E·J/l³), where it swamps the
+/// energy terms of eq. (5.20). The true modes stretch a little, so exact data are then fitted
+/// with a small error (docs/validation_notes/updating_fourbar.md).
+ChannelFit FitChannels(const LinearizedMechanism& lin, const std::vector<Channel>& channels, const std::string& where,
+                       bool inextensible = false);
 
 }  // namespace ew::mechanism

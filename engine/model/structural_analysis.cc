@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/input_error.h"
+#include "mechanism/mechanism_parameters.h"
 
 namespace ew::model {
 
@@ -201,6 +202,8 @@ StructuralAnalysis AnalyzeStructure(const StructuralModel& s) {
     for (size_t i = 0; i < sensors.size(); ++i)
       a.state_space.C((long)i, sensors[i].dof + (sensors[i].kind == modal::SensorKind::kVelocity ? n : 0)) = 1.0;
     a.state_space.D = Eigen::MatrixXd::Zero((long)sensors.size(), L.cols());
+    for (auto& d : mechanism::ParameterDerivatives(std::get<mechanism::MechanismSpec>(s.spec)))
+      a.parameters.push_back({d.name, d.value, d.dK.sparseView(), d.dM.sparseView(), d.dC.sparseView()});
     a.mechanism = std::move(lin);
     return a;
   }

@@ -54,6 +54,8 @@ struct FreeDofMatrices {
 ///           ΔM from the masses, ΔC from the dampers that name it.
 ///   beam:   "elements[e].rhoA" (ΔM = M_e) and "elements[e].EJ" (ΔK = K_e), thesis B eq. (4.9)
 ///           with the M_e, K_e of structure::BeamElementMatrices.
+///   mechanism: "links[<l>].rhoA", "links[<l>].E", "joints[<j>].mass", "joints[<j>].inertia",
+///           "springs[<i>].k": the linearized M, C, K are linear in each (mechanism/mechanism_parameters.h).
 ///   block:  none. Its sampled parameters (hole size) change the mesh, which no basis expresses;
 ///           E and ρ scale K and M as a whole.
 struct ParameterBasis {

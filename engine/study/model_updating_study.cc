@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mechanism/measured_frame.h"
 #include "study/common_settings.h"
+#include "study/model_updating_figures.h"
 #include "study/registry.h"
 #include "update/measurements.h"
 #include "update/model_updating.h"
@@ -24,7 +26,8 @@ const SettingsSchema& Schema() {
     s.Add("parameters", SettingKind::kCustom).Required()
         .Type("array of {name, of: model parameter(s), nominal, bounds: [lower, upper], reference, omega, unit}")
         .Doc("updating parameters: `of` names the model's parameters (lumped: its named parameters; beam: "
-             "elements[e].rhoA, elements[e].EJ, elements[*].EJ for all), scaled together; bounds are absolute; "
+             "elements[e].rhoA, elements[e].EJ, elements[*].EJ for all; mechanism: links[l].rhoA, links[l].E, "
+             "joints[j].mass, joints[j].inertia, springs[i].k, links[*].E for all), scaled together; bounds are absolute; "
              "reference divides the correction where the nominal is 0 (default: the upper bound); omega is the "
              "parameter's entry of the diagonal regularization operator")
         .Ref("thesis B eq. (5.14)-(5.18)");
@@ -33,10 +36,17 @@ const SettingsSchema& Schema() {
         .Doc("measured modes, shapes at named dofs in any normalization (engine/update/measurements.h); beam "
              "translations at x=<m> are expanded by the element shape functions")
         .Ref("thesis B §5.3.1, §5.5.2");
+    s.Add("expansion", SettingKind::kChoice).Choices({"least_squares", "inextensible"}).Default("least_squares")
+        .Doc("mechanisms: the least-squares fit of the sensors by the beam shape functions, free or with links that "
+             "do not stretch (engine/mechanism/measured_frame.h)")
+        .Ref("thesis B §5.5.2");
     s.Add("measured_name", SettingKind::kString).Default("measured").Doc("file name used in messages about `measured`");
     s.Add("synthetic", SettingKind::kCustom).DefaultText("none")
-        .Type("{perturbation: {parameter: relative change}, modes, shape_noise, frequency_noise, seed}")
-        .Doc("'measured' modes generated from the model with the parameters perturbed (tests of the method)");
+        .Type("{perturbation: {parameter: relative change}, modes, shape_noise, frequency_noise, seed, channels}")
+        .Doc("'measured' modes generated from the model with the parameters perturbed (tests of the method); "
+             "mechanisms: `channels` names sensors in the physical frame (<link>:<s>:X|Y), where the shapes are "
+             "observed and the noise added, then transformed to the ERLS coordinates and expanded")
+        .Ref("thesis B §5.3.2, §5.5.2");
     s.Add("lambda", SettingKind::kNonNegative).Default(0.0).Doc("regularization parameter lambda of eq. (5.24)").Ref("thesis B eq. (5.24)");
     s.Add("total_mass", SettingKind::kInterval).Unit("kg").DefaultText("none")
         .Doc("bounds on the total mass of the updated model").Ref("thesis B eq. (5.18)");
@@ -59,8 +69,8 @@ struct Setup {
 };
 
 Setup Build(const io::Project& p, const io::JsonReader& s) {
-  if (!p.model.IsStructural() || (p.model.kind != ModelKind::kLumped && p.model.kind != ModelKind::kBeam))
-    throw InputError(s.path(), "a lumped or beam model for a model_updating study",
+  if (!p.model.IsStructural() || p.model.kind == ModelKind::kBlockWithHole)
+    throw InputError(s.path(), "a lumped, beam or mechanism model for a model_updating study",
                      "model type \"" + std::string(ToString(p.model.kind)) + "\"");
   const StudySettings in(Schema(), s, &p.model);
   const model::StructuralAnalysis& a = p.model.Analysis();
@@ -112,10 +122,10 @@ Setup Build(const io::Project& p, const io::JsonReader& s) {
     } else {
       set = update::ParseMeasurementsJson(m.value().dump(), file);
     }
-    up.modes = update::MapToModel(set, sm, a);
+    up.modes = update::MapToModel(set, sm, a, in.String("expansion") == "inextensible");
   } else {
     const io::JsonReader y = in.Reader("synthetic");
-    y.RejectUnknownKeys({"perturbation", "modes", "shape_noise", "frequency_noise", "seed"});
+    y.RejectUnknownKeys({"perturbation", "modes", "shape_noise", "frequency_noise", "seed", "channels"});
     out.synthetic = true;
     out.chi_true = VectorXd::Zero(static_cast<long>(up.parameters.size()));
     const io::JsonReader pert = y.Required("perturbation");
@@ -132,29 +142,27 @@ Setup Build(const io::Project& p, const io::JsonReader& s) {
     const double sn = y.Has("shape_noise") ? y.Required("shape_noise").NumberInRange(0, 1) : 0.0;
     const double fn = y.Has("frequency_noise") ? y.Required("frequency_noise").NumberInRange(0, 1) : 0.0;
     const auto seed = y.Has("seed") ? static_cast<unsigned long long>(y.Required("seed").IntegerInRange(0, 1LL << 53)) : 1ULL;
-    up.modes = update::SyntheticModes(up, out.chi_true, modes, sn, fn, seed);
+    if (!y.Has("channels")) {
+      up.modes = update::SyntheticModes(up, out.chi_true, modes, sn, fn, seed);
+      return out;
+    }
+    // A mechanism's sensors in the physical frame: the modes are observed there, noise added,
+    // and brought back by the transformation and expansion of §5.3.2, §5.5.2 (as measured data).
+    const io::JsonReader ch = y.Required("channels");
+    if (!a.mechanism) ch.Fail("no channels (they are a mechanism's sensors)");
+    update::MeasurementSet set;
+    set.file = ch.path();
+    set.dofs = ch.StringArray();
+    std::vector<mechanism::Channel> channels;
+    for (size_t i = 0; i < set.dofs.size(); ++i)
+      channels.push_back(mechanism::ParseChannel(std::get<mechanism::MechanismSpec>(sm.spec), *a.mechanism, set.dofs[i],
+                                                 ch.At(i).path()));
+    const MatrixXd observe = mechanism::FitChannels(*a.mechanism, channels, ch.path()).observe;
+    for (const auto& m : update::SyntheticModes(up, out.chi_true, modes, sn, fn, seed, observe))
+      set.modes.push_back({m.frequency_hz, m.weight, m.shape, m.label});
+    up.modes = update::MapToModel(set, sm, a, in.String("expansion") == "inextensible");
   }
   return out;
-}
-
-Panel MacPanel(const MatrixXd& mac, const std::string& title) {
-  Panel panel;
-  panel.title = title;
-  panel.x_label = "model mode";
-  panel.y_label = "measured mode";
-  HeatMap h;
-  h.rows = mac.rows();
-  h.cols = mac.cols();
-  for (long i = 0; i < mac.rows(); ++i)
-    for (long j = 0; j < mac.cols(); ++j) h.values.push_back(mac(i, j));
-  panel.heat_map = h;
-  for (long j = 0; j < mac.cols(); ++j) panel.x_ticks.push_back({static_cast<double>(j + 1), std::to_string(j + 1)});
-  for (long i = 0; i < mac.rows(); ++i)
-    panel.y_ticks.push_back({static_cast<double>(mac.rows() - i), std::to_string(i + 1)});
-  panel.x_limits = std::make_pair(0.5, mac.cols() + 0.5);
-  panel.y_limits = std::make_pair(0.5, mac.rows() + 0.5);
-  panel.legend = false;
-  return panel;
 }
 
 StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& control) {
@@ -200,10 +208,8 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.Set("rank", res.rank);
   r.Set("cost", res.history.empty() ? 0.0 : res.history.back().cost);
   r.Set("input_warnings", static_cast<double>(res.warnings.size()));
-  if (up.total_mass.enabled || true) {
-    r.Set("mass_before", res.mass_before);
-    r.Set("mass_after", res.mass_after);
-  }
+  r.Set("mass_before", res.mass_before);
+  r.Set("mass_after", res.mass_after);
   for (size_t i = 0; i < res.after.modes.size(); ++i) {
     r.Set("frequency_hz_after_" + std::to_string(i + 1), res.after.modes[i].model_hz);
     r.Set("frequency_hz_before_" + std::to_string(i + 1), res.before.modes[i].model_hz);
@@ -234,56 +240,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.tables.emplace_back("M", MatrixTable(res.M));
   r.tables.emplace_back("K", MatrixTable(res.K));
 
-  if (res.after.mac.rows() > 0) {
-    Figure f;
-    f.name = "mac";
-    f.title = "MAC between measured and model modes (thesis B figure 5.8, eq. (5.27))";
-    f.columns = 2;
-    f.link_x = false;
-    f.panels.push_back(MacPanel(res.before.mac, "nominal model"));
-    f.panels.push_back(MacPanel(res.after.mac, "updated model"));
-    r.figures.push_back(std::move(f));
-  }
-  {
-    Figure f;
-    f.name = "frequency_errors";
-    f.title = "Frequency errors (5.26) before and after updating";
-    Panel panel;
-    panel.x_label = "measured mode";
-    panel.y_label = "error [%]";
-    Series before, after;
-    before.label = "nominal model";
-    after.label = "updated model";
-    before.kind = after.kind = SeriesKind::kBars;
-    // Bars are 0.8 x-units wide: mode i's pair is centred at 2.2 i, labelled by a tick.
-    for (size_t i = 0; i < res.after.modes.size(); ++i) {
-      const double c = 2.2 * (i + 1);
-      before.x.push_back(c - 0.45);
-      before.y.push_back(res.before.modes[i].error_percent);
-      after.x.push_back(c + 0.45);
-      after.y.push_back(res.after.modes[i].error_percent);
-      panel.x_ticks.push_back({c, std::to_string(i + 1)});
-    }
-    panel.series = {before, after};
-    f.panels.push_back(std::move(panel));
-    r.figures.push_back(std::move(f));
-  }
-  {
-    Figure f;
-    f.name = "cost";
-    f.title = "Cost of (5.24) along the iterations";
-    Panel panel;
-    panel.x_label = "iteration";
-    panel.y_label = "||chi - t||^2 + ||lambda Omega chi||^2";
-    panel.x_unit = AxisUnit::kInteger;
-    Series c;
-    c.label = "cost";
-    c.kind = SeriesKind::kLineMarkers;
-    for (const auto& h : res.history) c.x.push_back(h.iteration), c.y.push_back(h.cost);
-    panel.series.push_back(c);
-    f.panels.push_back(std::move(panel));
-    r.figures.push_back(std::move(f));
-  }
+  r.figures = UpdatingFigures(up, res);
   control.Report(1.0, "done");
   return r;
 }
@@ -295,7 +252,7 @@ StudyType ModelUpdatingStudyType() {
   t.type = "model_updating";
   t.description = "Model updating from measured modal data: mass and stiffness parameters by constrained least squares "
                   "(thesis B ch. 5)";
-  t.figures = {"mac", "frequency_errors", "cost"};
+  t.figures = {"mac", "frequency_errors", "cost", "shape_overlay"};
   t.settings = Schema();
   t.validate = [](const io::Project& p, const io::JsonReader& s) { Build(p, s); };
   t.run = Run;

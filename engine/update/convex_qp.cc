@@ -146,28 +146,77 @@ QpResult SolveConvexQp(const MatrixXd& H, const VectorXd& g, const MatrixXd& E, 
   primal(u, x);
   for (long i = 0; i < m; ++i)
     if (u[i] > 0) res.active.push_back(static_cast<int>(i));
-  // Polish on the active set: [H Eₐᵀ; Eₐ 0] [x; μ] = [g; fₐ].
-  const long k = static_cast<long>(res.active.size());
-  MatrixXd K = MatrixXd::Zero(n + k, n + k);
-  VectorXd rhs(n + k);
-  K.topLeftCorner(n, n) = H;
-  rhs.head(n) = g;
-  for (long a = 0; a < k; ++a) {
-    K.block(n + a, 0, 1, n) = E.row(res.active[a]);
-    K.block(0, n + a, n, 1) = E.row(res.active[a]).transpose();
-    rhs[n + a] = f[res.active[a]];
-  }
-  const VectorXd sol = K.completeOrthogonalDecomposition().solve(rhs);
+  // Polish on the active set: [H Eₐᵀ; Eₐ 0] [x; μ] = [g; fₐ]. The NNLS active set is refined
+  // until the KKT conditions hold (feasible x, μ ≥ 0; stationarity holds by construction): add
+  // the most violated constraint, or drop the most negative multiplier. Far from the feasible set
+  // (noisy updating data: a target χ of order 10 against bounds of 0.15) NNLS alone can end a few
+  // 1e-9 infeasible or on a wrong set; an accepted point here is a certified optimum.
   const double scale = 1.0 + f.cwiseAbs().maxCoeff() + E.cwiseAbs().maxCoeff() * (1.0 + x.cwiseAbs().maxCoeff());
-  const VectorXd xp = sol.head(n);
+  std::vector<int> work = res.active;
+  bool polished = false;
   res.multipliers = VectorXd::Zero(m);
-  if (Violation(E, f, xp) <= 1e-12 * scale && (k == 0 || sol.tail(k).minCoeff() >= -1e-9 * (1.0 + sol.tail(k).cwiseAbs().maxCoeff())) &&
-      cost(xp) <= cost(x) + 1e-12 * (1.0 + std::abs(cost(x)))) {
+  for (int round = 0; round < 4 * static_cast<int>(m) + 10 && !polished; ++round) {
+    const long k = static_cast<long>(work.size());
+    MatrixXd K = MatrixXd::Zero(n + k, n + k);
+    VectorXd rhs(n + k);
+    K.topLeftCorner(n, n) = H;
+    rhs.head(n) = g;
+    for (long a = 0; a < k; ++a) {
+      K.block(n + a, 0, 1, n) = E.row(work[a]);
+      K.block(0, n + a, n, 1) = E.row(work[a]).transpose();
+      rhs[n + a] = f[work[a]];
+    }
+    const VectorXd sol = K.completeOrthogonalDecomposition().solve(rhs);
+    const VectorXd xp = sol.head(n);
+    // A row dependent on the working set's (the lower and upper rows of one bound or of the
+    // total mass) cannot join it: the KKT matrix would be singular.
+    auto independent = [&](long i) {
+      MatrixXd R(k + 1, n);
+      for (long a = 0; a < k; ++a) R.row(a) = E.row(work[a]);
+      R.row(k) = E.row(i);
+      Eigen::FullPivLU<MatrixXd> lu(R);
+      lu.setThreshold(1e-12);
+      return lu.rank() == k + 1;
+    };
+    long worst = -1;
+    double viol = 1e-12 * scale;
+    for (long i = 0; i < m; ++i)
+      if (E.row(i).dot(xp) - f[i] > viol && std::find(work.begin(), work.end(), static_cast<int>(i)) == work.end())
+        viol = E.row(i).dot(xp) - f[i], worst = i;
+    if (worst >= 0 && !independent(worst)) {
+      // E_i = Σ c_a E_a over the working set: it replaces the constraint a with c_a > 0 whose
+      // multiplier runs out first (μ_a / c_a smallest), the ratio test of Goldfarb and Idnani's
+      // dual method; with no c_a > 0 the constraints cannot all hold: keep the NNLS point.
+      MatrixXd R(n, k);
+      for (long a = 0; a < k; ++a) R.col(a) = E.row(work[a]).transpose();
+      const VectorXd c = R.completeOrthogonalDecomposition().solve(E.row(worst).transpose());
+      long out = -1;
+      double ratio = 1e300;
+      for (long a = 0; a < k; ++a)
+        if (c[a] > 1e-12 && std::max(0.0, sol[n + a]) / c[a] < ratio) ratio = std::max(0.0, sol[n + a]) / c[a], out = a;
+      if (out < 0) break;
+      work.erase(work.begin() + out);
+    }
+    if (worst >= 0) {
+      work.push_back(static_cast<int>(worst));
+      continue;
+    }
+    long drop = -1;
+    double most = -1e-9 * (1.0 + (k ? sol.tail(k).cwiseAbs().maxCoeff() : 0.0));
+    for (long a = 0; a < k; ++a)
+      if (sol[n + a] < most) most = sol[n + a], drop = a;
+    if (drop >= 0) {
+      work.erase(work.begin() + drop);
+      continue;
+    }
+    if (Violation(E, f, xp) > 1e-12 * scale) break;  // a dependent working set: keep the NNLS point
     x = xp;
-    for (long a = 0; a < k; ++a) res.multipliers[res.active[a]] = std::max(0.0, sol[n + a]);
-  } else {
-    res.message = "active-set polish rejected; NNLS point kept. ";
+    for (long a = 0; a < k; ++a) res.multipliers[work[a]] = std::max(0.0, sol[n + a]);
+    res.active = work;
+    polished = true;
   }
+  if (!polished) res.message = "active-set polish did not settle; NNLS point kept. ";
+  const long k = static_cast<long>(res.active.size());
   res.x = x;
   res.cost = cost(x);
   res.violation = Violation(E, f, x);

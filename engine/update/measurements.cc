@@ -8,6 +8,7 @@
 
 #include "core/input_error.h"
 #include "core/json_reader.h"
+#include "mechanism/measured_frame.h"
 
 namespace ew::update {
 
@@ -73,6 +74,17 @@ void CheckSet(const MeasurementSet& set) {
     }
   }
   if (set.modes.empty()) throw InputError(set.file, "at least one measured mode", "none");
+}
+
+// ∂(total mass)/∂p of a mechanism parameter (mechanism/mechanism_parameters.h names): a link's
+// length for its ρA, 1 for a joint mass, 0 for the rest.
+double MechanismMassPerUnit(const mechanism::MechanismSpec& s, const std::string& name) {
+  if (name.rfind("joints[", 0) == 0 && name.size() > 5 && name.compare(name.size() - 5, 5, ".mass") == 0) return 1.0;
+  if (name.rfind("links[", 0) == 0 && name.size() > 5 && name.compare(name.size() - 5, 5, ".rhoA") == 0) {
+    const int l = s.FindLink(name.substr(6, name.size() - 6 - 6));
+    return l >= 0 ? s.links[l].length : 0.0;
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -171,8 +183,55 @@ MatrixXd BeamTranslationBasis(const structure::BeamModel& beam, const std::vecto
   return Phi;
 }
 
+namespace {
+
+// Mechanisms: channels of the physical frame fitted into the ERLS coordinates (mechanism/measured_frame.h).
+std::vector<MeasuredMode> MapMechanismToModel(const MeasurementSet& set, const mechanism::MechanismSpec& spec,
+                                              const mechanism::LinearizedMechanism& lin, bool inextensible) {
+  const std::string dofs_path = set.file + ": dofs";
+  const long n = lin.size();
+  // Already in model coordinates (every dof of the linearized model by name, q included): as is.
+  std::vector<long> direct;
+  for (const auto& d : set.dofs) {
+    const auto it = std::find(lin.dof_names.begin(), lin.dof_names.end(), d);
+    direct.push_back(it == lin.dof_names.end() ? -1 : static_cast<long>(it - lin.dof_names.begin()));
+  }
+  std::set<long> covered(direct.begin(), direct.end());
+  const bool complete = !covered.count(-1) && static_cast<long>(covered.size()) == n && static_cast<long>(direct.size()) == n;
+  mechanism::ChannelFit fit;
+  bool any_shape = false;
+  for (const auto& m : set.modes) any_shape = any_shape || m.values.size() > 0;
+  if (!complete && any_shape) {
+    std::vector<mechanism::Channel> channels;
+    for (const auto& d : set.dofs) channels.push_back(mechanism::ParseChannel(spec, lin, d, dofs_path));
+    fit = mechanism::FitChannels(lin, channels, dofs_path, inextensible);
+  }
+  std::vector<MeasuredMode> out;
+  for (size_t i = 0; i < set.modes.size(); ++i) {
+    const auto& r = set.modes[i];
+    MeasuredMode m;
+    m.label = "mode " + std::to_string(i + 1);
+    m.frequency_hz = r.frequency_hz;
+    m.weight = r.weight;
+    if (r.values.size()) {
+      if (complete) {
+        m.shape = VectorXd::Zero(n);
+        for (size_t j = 0; j < direct.size(); ++j) m.shape[direct[j]] = r.values[static_cast<long>(j)];
+      } else {
+        m.shape = fit.fit * r.values;  // §5.3.2 and §5.5.2: physical frame → ERLS coordinates, least squares
+      }
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<MeasuredMode> MapToModel(const MeasurementSet& set, const model::StructuralModel& s,
-                                     const model::StructuralAnalysis& a) {
+                                     const model::StructuralAnalysis& a, bool inextensible) {
+  if (const auto* mech = std::get_if<mechanism::MechanismSpec>(&s.spec))
+    return MapMechanismToModel(set, *mech, *a.mechanism, inextensible);
   const long n = a.free_dofs;
   const std::string dofs_path = set.file + ": dofs";
   std::vector<long> direct;           // free index per column (name mapping)
@@ -299,6 +358,7 @@ UpdatingParameter ParameterFromBasis(const model::StructuralModel& s, const mode
   q.reference = nominal != 0 ? nominal : 1.0;
   const long n = a.free_dofs;
   const auto* beam = std::get_if<structure::BeamModel>(&s.spec);
+  const auto* mech = std::get_if<mechanism::MechanismSpec>(&s.spec);
   for (long k : idx) {
     const auto& b = a.parameters[k];
     const double scale = b.value / nominal;  // x_k = scale · p
@@ -308,6 +368,8 @@ UpdatingParameter ParameterFromBasis(const model::StructuralModel& s, const mode
       if (beam && b.name.rfind("elements[", 0) == 0) {
         const long e = std::stol(b.name.substr(9));
         q.dmass += scale * beam->elements[e].length;
+      } else if (mech) {
+        q.dmass += scale * MechanismMassPerUnit(*mech, b.name);
       } else {
         q.dmass += scale * MatrixXd(b.dM).sum();
       }

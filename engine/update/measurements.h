@@ -9,7 +9,9 @@
 // CSV:  a header `frequency_hz[,weight],<dof>,<dof>,…` then one row per mode; lines starting with
 //       '#' and blank lines are skipped; a row with only the frequency (and weight) has no shape.
 // Dof names: a lumped network's mass names; a beam's `w<i>`, `th<i>` (node i) or `x=<metres>`
-// (a translation at that distance from node 0, for the expansion).
+// (a translation at that distance from node 0, for the expansion); a mechanism's channels
+// `<link>:<s>:X|Y|x|y` or nodal dofs in the physical frame (mechanism/measured_frame.h, §5.3.2),
+// or every coordinate of its linearized model by name (`q:<link>` included: already ERLS).
 // Errors name the file, the row (CSV: "row 4" counting lines from 1; JSON: "modes[2]") and the
 // reason: wrong lengths, unknown or duplicate dofs, non-finite values, duplicate modes.
 #pragma once
@@ -49,10 +51,12 @@ Eigen::MatrixXd BeamTranslationBasis(const structure::BeamModel& beam, const std
                                      long n_free, const std::vector<double>& x, const std::string& where);
 
 /// The measured modes on the model's free dofs: direct where every free dof is measured by name,
-/// expanded by least squares for beams (§5.5.2). Throws InputError for an unknown or fixed dof, a
+/// expanded by least squares for beams (§5.5.2), for mechanisms transformed from the physical
+/// frame into the ERLS coordinates and expanded by least squares (§5.3.2, §5.5.2). Throws InputError for an unknown or fixed dof, a
 /// lumped model with unmeasured dofs, or too few measured points for the expansion.
+/// `inextensible`: a mechanism's fit assumes links that do not stretch (mechanism/measured_frame.h).
 std::vector<MeasuredMode> MapToModel(const MeasurementSet& set, const model::StructuralModel& s,
-                                     const model::StructuralAnalysis& a);
+                                     const model::StructuralAnalysis& a, bool inextensible = false);
 
 /// The updating parameter p whose sub-matrices are those of the analysis' basis parameters
 /// `members` (model/structural_analysis.h: lumped named parameters, beam "elements[e].rhoA" /

@@ -326,7 +326,8 @@ UpdatingResult SolveUpdating(const UpdatingProblem& p, const UpdatingOptions& op
 }
 
 std::vector<MeasuredMode> SyntheticModes(const UpdatingProblem& p, const VectorXd& chi_true, int n_modes,
-                                         double shape_noise, double frequency_noise, unsigned long long seed) {
+                                         double shape_noise, double frequency_noise, unsigned long long seed,
+                                         const MatrixXd& observe) {
   MatrixXd M, K;
   UpdatedMatrices(p, chi_true, M, K);
   const DenseModes d = SolveModes(M, K);
@@ -338,7 +339,7 @@ std::vector<MeasuredMode> SyntheticModes(const UpdatingProblem& p, const VectorX
     MeasuredMode m;
     m.label = "mode " + std::to_string(i + 1);
     m.frequency_hz = d.hz[i] * (1.0 + frequency_noise * normal());
-    m.shape = d.shapes.col(i);
+    m.shape = observe.size() ? VectorXd(observe * d.shapes.col(i)) : VectorXd(d.shapes.col(i));
     const double amp = m.shape.cwiseAbs().maxCoeff();
     for (long k = 0; k < m.shape.size(); ++k) m.shape[k] += shape_noise * amp * normal();
     out.push_back(std::move(m));

@@ -141,9 +141,12 @@ UpdatingResult SolveUpdating(const UpdatingProblem& p, const UpdatingOptions& op
 /// Synthetic "measured" modes of the model with corrections `chi_true`: the lowest `n_modes`
 /// modes, shapes with additive Gaussian noise of `shape_noise` × their largest entry, frequencies
 /// multiplied by (1 + `frequency_noise` · N(0, 1)). Deterministic for a seed on every platform
-/// (mt19937_64 and Box–Muller, not std::normal_distribution).
+/// (mt19937_64 and Box–Muller, not std::normal_distribution). With `observe` (channels × N, not
+/// empty) the shapes are the channels' values observe · η (a mechanism's sensors in the physical
+/// frame, mechanism/measured_frame.h), the noise added there.
 std::vector<MeasuredMode> SyntheticModes(const UpdatingProblem& p, const Eigen::VectorXd& chi_true, int n_modes,
-                                         double shape_noise, double frequency_noise, unsigned long long seed);
+                                         double shape_noise, double frequency_noise, unsigned long long seed,
+                                         const Eigen::MatrixXd& observe = {});
 
 /// M⁰ + Σ A_j χ_j and K⁰ + Σ B_j χ_j.
 void UpdatedMatrices(const UpdatingProblem& p, const Eigen::VectorXd& chi, Eigen::MatrixXd& M, Eigen::MatrixXd& K);
