@@ -1,5 +1,9 @@
 #include "io/project.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -208,16 +212,30 @@ std::string PrettyJson(const Json& j) {
 std::string SerializeProject(const Project& project) { return PrettyJson(project.document); }
 
 void WriteFileAtomic(const std::string& file, const std::string& text) {
-  const std::string tmp = file + ".tmp-eigenwork";
+  // A temporary file of our own next to the target (same file system, so the rename is atomic;
+  // the pid and a counter keep two savers of one file apart), its bytes forced to the disk before
+  // the rename replaces the target, and the folder synced after it: a crash or SIGKILL at any
+  // point leaves either the old file or the new one, plus at worst a stray temporary.
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = file + ".tmp-eigenwork-" + std::to_string(static_cast<long>(getpid())) +
+                          "-" + std::to_string(counter++);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw InputError(file, std::string("cannot write (") + std::strerror(errno) + ")");
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   ok = (std::fflush(f) == 0) && ok;
+  ok = (fsync(fileno(f)) == 0) && ok;
   ok = (std::fclose(f) == 0) && ok;
   if (!ok || std::rename(tmp.c_str(), file.c_str()) != 0) {
     std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw InputError(file, "cannot write (" + why + ")");
+  }
+  std::string dir = file.substr(0, file.find_last_of('/') + 1);
+  if (dir.empty()) dir = ".";
+  const int d = open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (d >= 0) {
+    fsync(d);  // the rename itself made durable; failure here loses nothing already visible
+    close(d);
   }
 }
 
