@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "structure/mesh_budget.h"
 
 namespace ew::structure {
 
@@ -87,6 +88,7 @@ void BlockWithHoleSpec::Validate(const std::string& prefix) const {
   };
   odd(nx, "nx");
   odd(ny, "ny");
+  CheckMeshFitsMemory(nx, ny, prefix);
   auto hole = [&](double percent, int n, const char* name, const char* side) {
     if (!(percent >= 0 && percent < 100))
       throw InputError(prefix + "." + name, "a percentage in [0, 100)", Num(percent));

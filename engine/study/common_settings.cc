@@ -1,6 +1,7 @@
 #include "study/common_settings.h"
 
 #include "optim/solver.h"
+#include "structure/mesh_budget.h"
 
 namespace ew {
 
@@ -43,6 +44,7 @@ void ReadBlockMesh(const io::Project& p, const io::JsonReader& s, int* nx, int* 
   const int x = (int)m[0], y = (int)m[1];
   if (m[0] != x || m[1] != y || x < 3 || y < 3 || x % 2 == 0 || y % 2 == 0)
     v->Fail("[nx, ny] with odd integers >= 3");
+  structure::CheckMeshFitsMemory(x, y, v->path());
   *nx = x;
   *ny = y;
 }
