@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/fault_injection.h"
 #include "core/input_error.h"
 #include "lti/frequency_response.h"
 #include "lti/pole_residue.h"
@@ -311,7 +312,8 @@ bool ModalNorm(const StateSpace& sys, const PoleResidue& pr, const HinfOptions& 
 }
 }  // namespace
 
-HinfResult HinfNorm(const StateSpace& input, const HinfOptions& opt) {
+namespace {
+HinfResult HinfNormUnchecked(const StateSpace& input, const HinfOptions& opt) {
   input.Validate("sys");
   if (std::string e = opt.Check(); !e.empty()) throw InputError("options." + e.substr(0, e.find(':')), e.substr(e.find(':') + 2));
   // Everything below works on the balanced realization (the same transfer function exactly):
@@ -486,6 +488,22 @@ HinfResult HinfNorm(const StateSpace& input, const HinfOptions& opt) {
   if (res.message.empty()) res.message = "converged";
   if (opt.method == HinfMethod::kModalBound && !why_not_modal.empty())
     res.message += " (Hamiltonian test: " + why_not_modal + ")";
+  return res;
+}
+}  // namespace
+
+HinfResult HinfNorm(const StateSpace& input, const HinfOptions& opt) {
+  const fault::Kind injected = fault::At(fault::Site::kHinf);  // tests only (core/fault_injection.h)
+  HinfResult res = HinfNormUnchecked(input, opt);
+  if (res.status != HinfStatus::kOk) return res;
+  if (injected == fault::Kind::kIterationLimit) {
+    res.status = HinfStatus::kNotConverged;
+    res.message = "no convergence in " + std::to_string(opt.max_iterations) +
+                  " iterations; norm is a lower bound (injected fault)";
+  } else if (injected == fault::Kind::kNoConvergence) {
+    res.status = HinfStatus::kNotConverged;
+    res.message = "Hamiltonian eigenvalue problem failed at iteration 1 (injected fault)";
+  }
   return res;
 }
 

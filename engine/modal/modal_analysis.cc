@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/fault_injection.h"
 #include "sparse/supernodal_cholesky.h"
 
 #ifdef EIGENWORK_HAVE_CHOLMOD
@@ -304,9 +305,12 @@ ModalResult ComputeModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
   auto t0 = Clock::now();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M);
   auto t1 = Clock::now();
-  if (es.info() != Eigen::Success)
+  const fault::Kind injected = fault::At(fault::Site::kEigen);  // tests only
+  if (es.info() != Eigen::Success || injected == fault::Kind::kSingular)
     return Fail(ModalStatus::kFactorizationFailed,
                 "dense generalized eigensolver failed (is M positive definite?)");
+  if (injected == fault::Kind::kNoConvergence)
+    return Fail(ModalStatus::kNotConverged, "dense generalized eigensolver did not converge");
   ModalResult r;
   r.method = "dense";
   r.eigenvalues = es.eigenvalues().head(k);
@@ -357,7 +361,8 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
   auto t0 = Clock::now();
   const bool factorized = factor->Compute(SparseMatrix(K - sigma * M), options.ordering);
   auto t1 = Clock::now();
-  if (!factorized) {
+  const fault::Kind injected = fault::At(fault::Site::kEigen);  // tests only
+  if (!factorized || injected == fault::Kind::kSingular) {
     std::ostringstream s;
     s << "factorization (" << solver_name << ") of K - sigma*M failed or is indefinite at sigma = "
       << sigma
@@ -405,6 +410,7 @@ ModalResult ComputeModes(const SparseMatrix& K, const SparseMatrix& M,
     }
   }
   r.solve_seconds = Seconds(t1, Clock::now());
+  if (injected == fault::Kind::kNoConvergence) converged = false;
   if (!converged) {
     r.status = ModalStatus::kNotConverged;
     r.message = "Spectra shift-invert did not converge in " +

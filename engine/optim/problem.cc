@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "core/fault_injection.h"
 #include "core/input_error.h"
 #include "optim/derivatives.h"
 
@@ -296,6 +298,10 @@ double Problem::EvalCost(const Vec& x, Vec* grad) const {
     else
       J = CentralDifferenceJacobian(c.residual, c.residuals, x);
     *grad += 2.0 * J.transpose() * r;  // ∇‖r‖² = 2 Jᵀ r
+  }
+  if (fault::At(fault::Site::kOptimEval) == fault::Kind::kNaN) {  // tests only
+    if (grad) grad->setConstant(std::numeric_limits<double>::quiet_NaN());
+    return std::numeric_limits<double>::quiet_NaN();
   }
   return f;
 }

@@ -5,6 +5,7 @@
 #include <exception>
 #include <sstream>
 
+#include "core/fault_injection.h"
 #include "optim/backend_common.h"
 #include "optim/csdp_solver.h"
 #include "optim/ipopt_solver.h"
@@ -74,6 +75,17 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
   result.x = x0;
   try {
     DoSolve(problem, x0, options, result);
+    switch (fault::At(fault::Site::kOptimSolve)) {  // tests only (core/fault_injection.h)
+      case fault::Kind::kIterationLimit:
+        result.status = SolveStatus::kIterationLimit;
+        result.backend_message = "iteration limit reached (injected fault)";
+        break;
+      case fault::Kind::kNoConvergence:
+        result.status = SolveStatus::kSolverError;
+        result.backend_message = "did not converge (injected fault)";
+        break;
+      default: break;
+    }
   } catch (...) {
     result.status = SolveStatus::kSolverError;
     result.backend_message = "exception during solve: " + detail::CurrentExceptionText();
@@ -86,6 +98,12 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
       result.status = SolveStatus::kSolverError;
       result.backend_message = "evaluating the result threw: " + detail::CurrentExceptionText();
     }
+    // A cost that is NaN or infinite at the returned point (a callback that failed there) is
+    // no solution, whatever the backend said.
+    if (result.status == SolveStatus::kSolved && !std::isfinite(result.cost)) {
+      result.status = SolveStatus::kSolverError;
+      result.backend_message += " (the cost is not finite at the returned point)";
+    }
     // A local method that "converges" to an infeasible point has not solved the problem.
     if (result.status == SolveStatus::kSolved &&
         !(result.constraint_violation <= options.constraint_tolerance)) {
@@ -93,9 +111,12 @@ Result Solver::Solve(const Problem& problem, const Vec& x0, const SolveOptions& 
       result.backend_message += " (returned point violates the constraints by " +
                                 std::to_string(result.constraint_violation) + ")";
     }
-  } else if (result.status == SolveStatus::kSolved) {
-    result.status = SolveStatus::kSolverError;
-    result.backend_message += " (returned a non-finite point)";
+  } else {
+    // A backend fed NaN by a callback may hand back a NaN point (NLopt SLSQP does): no solution,
+    // and no NaN for the caller's tables either; x is the start point again.
+    if (result.status == SolveStatus::kSolved) result.status = SolveStatus::kSolverError;
+    result.backend_message += " (returned a non-finite point; x is the start point)";
+    result.x = x0;
   }
   return finish();
 }

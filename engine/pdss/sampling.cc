@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/fault_injection.h"
 #include "core/input_error.h"
 #include "modal/mode_ordering.h"
 #include "structure/block_with_hole.h"
@@ -179,12 +180,14 @@ SampleCache& SampleCache::Global() {
 }
 
 std::shared_ptr<const StructuralSample> SampleCache::Find(const std::string& key) const {
+  if (fault::Armed()) return nullptr;  // an armed fault (tests) must reach the eigen-solver
   std::lock_guard<std::mutex> lock(mu_);
   auto it = map_.find(key);
   return it == map_.end() ? nullptr : it->second;
 }
 
 void SampleCache::Insert(const std::string& key, std::shared_ptr<const StructuralSample> sample) {
+  if (fault::Armed()) return;
   std::lock_guard<std::mutex> lock(mu_);
   // A bound on memory: a block sample holds about 150 kB (boundary shapes of 8 modes).
   if (map_.size() >= 20000) map_.clear();

@@ -105,10 +105,17 @@ StudyResult Compute(const io::Project& p, const ParetoSettings& w, const RunCont
                     std::to_string(f.result.iterations) + " NLP iterations, " +
                     std::to_string(f.result.evaluations) + " evaluations in " +
                     optim::FormatNumber(f.result.wall_seconds) + " s");
-    for (const auto& pt : f.result.points)
+    for (const auto& pt : f.result.points) {
       if (!pt.ok())
         r.log.push_back("  " + w.parameter + " = " + Tag(pt.p) + ": " + cso::ToString(pt.result.status) +
                         " (" + pt.result.message + ")");
+      else if (pt.result.message.find(": solved") == std::string::npos)
+        // The nested method keeps a bandwidth whose design the exact H-infinity norm certifies
+        // however the last NLP ended: a feasible point, possibly below the optimum; say so.
+        r.log.push_back("  " + w.parameter + " = " + Tag(pt.p) +
+                        ": kept, certified by the exact H-infinity norm, but the last NLP did not "
+                        "end solved (" + pt.result.message + ")");
+    }
     fronts.push_back(std::move(f));
   }
 

@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 
+#include "core/fault_injection.h"
 #include "core/versions.h"
 #include "study/registry.h"
 
@@ -225,7 +226,8 @@ StudyResult RunStudy(const io::Project& project, const StudySpec& study, const R
   const StudyType* type = FindStudyType(study.type);
   try {
     if (!type) throw InputError(study.path + ".type", "a known study type", study.type);
-    const std::string key = CacheKey(*type, project, study);
+    // An armed fault (tests, core/fault_injection.h) must reach the solvers: no stored result.
+    const std::string key = fault::Armed() ? std::string() : CacheKey(*type, project, study);
     if (auto hit = key.empty() ? std::nullopt : Cache().Find(key)) {
       r = std::move(*hit);
       r.log.push_back("the same model and settings ran before in this session: stored result");
