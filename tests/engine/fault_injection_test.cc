@@ -159,6 +159,11 @@ void RunAll(const std::string& example, const io::Json& doc) {
     long calls[static_cast<int>(Site::kCount)];
     for (int s = 0; s < static_cast<int>(Site::kCount); ++s) calls[s] = fault::Calls(Site(s));
     fault::Disarm();
+    if (base.status == StudyStatus::kError &&
+        base.message.find("not compiled into this build") != std::string::npos) {
+      std::cout << "| " << example << " / " << study.name << " | (" << base.message << ") | skipped |\n";
+      continue;  // e.g. Ipopt in the WASM build
+    }
     const Outcome b = Check(base, false);
     EXPECT_EQ(base.status, StudyStatus::kOk) << example << "/" << study.name << ": " << base.message;
     EXPECT_EQ(b.problem, "") << example << "/" << study.name;
