@@ -2,7 +2,8 @@
 // study of thesis A (modal, bode, pdss, cso, loop analysis, optimization, modal sweep, pareto; the
 // block with a hole on a 21 × 41 mesh so that each run takes well under a second) runs once
 // without a fault, counting the calls of each hook, and then once per fault whose hook it reaches,
-// armed from the first call on. Each run must end with status `error` and a message naming the
+// armed from the first call on, and (but for the block) once more with the fault at the middle
+// call only. Each run from the first call on must end with status `error` and a message naming the
 // failure, or status ok with every number finite and the failure said in its log (a documented
 // partial result: a multi-start that lost some starts, an H-infinity value kept as a lower bound);
 // never a crash, a NaN in a quantity or a table, or a hang (ctest's timeout). The test prints one
@@ -148,7 +149,7 @@ std::string OneLine(std::string s, size_t max = 150) {
   return s.size() > max ? s.substr(0, max) + "…" : s;
 }
 
-void RunAll(const std::string& example, const io::Json& doc) {
+void RunAll(const std::string& example, const io::Json& doc, bool once_in_the_middle = true) {
   const io::Project parsed = ew::ParseProject(doc.dump(), example + ".json");
   for (const auto& study : parsed.studies) {
     // A fresh project per run: a structural model's modes are computed once per project.
@@ -187,6 +188,22 @@ void RunAll(const std::string& example, const io::Json& doc) {
       EXPECT_EQ(o.problem, "") << example << "/" << study.name << " with "
                                << fault::ToString(f.site) << ": " << fault::ToString(f.kind)
                                << " -> " << ToString(r.status) << ": " << r.message;
+      if (!once_in_the_middle || reached < 2) continue;
+      // The same fault once, at the middle call: the study may recover (a multi-start loses
+      // one start) and then need not say so, but it must still end with finite numbers, or in
+      // error with a message.
+      const io::Project again = ew::ParseProject(doc.dump(), example + ".json");
+      fault::Arm(f.site, f.kind, reached / 2, 1);
+      const StudyResult m = RunStudy(again, study, {});
+      fault::Disarm();
+      Outcome om = Check(m, false);
+      std::cout << "| " << example << " / " << study.name << " (" << study.type << ") | "
+                << fault::ToString(f.site) << ": " << fault::ToString(f.kind) << ", once at call "
+                << reached / 2 << " | " << ToString(m.status) << " | "
+                << OneLine(m.status == StudyStatus::kOk ? "" : m.message) << " |\n";
+      EXPECT_EQ(om.problem, "") << example << "/" << study.name << " with one "
+                                << fault::ToString(f.kind) << " at call " << reached / 2;
+      EXPECT_NE(m.status, StudyStatus::kCancelled);
     }
   }
 }
@@ -212,7 +229,8 @@ TEST(FaultInjection, OptimizationReference) {
   RunAll("optimization_reference", Example("optimization_reference"));
 }
 TEST(FaultInjection, TwoMass) { RunAll("two_mass", SmallTwoMass()); }
-TEST(FaultInjection, BlockWithHole) { RunAll("block_with_hole", SmallBlock()); }
+// The block only from the first call on (each of its runs takes a second or more).
+TEST(FaultInjection, BlockWithHole) { RunAll("block_with_hole", SmallBlock(), false); }
 
 }  // namespace
 }  // namespace ew
