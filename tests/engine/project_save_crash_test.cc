@@ -89,8 +89,10 @@ TEST(ProjectSaveCrash, SigkillDuringSaveLeavesTheOldOrTheNewProject) {
             << " stray temporaries left by killed savers\n";
   EXPECT_EQ(corrupt, 0);
   EXPECT_EQ(killed_while_running, iterations);
-  // Both outcomes occur: the kills land at different points of the save loop.
-  EXPECT_GT(saw_old, 0);
+  // The kills landed both inside a save (a temporary left behind, the target untouched) and
+  // after saves had completed (the new project on disk; the old one again only after two saves,
+  // which depends on the machine's speed and is not required).
+  EXPECT_GT(strays, 0);
   EXPECT_GT(saw_new, 0);
   fs::remove_all(dir);
 #endif
