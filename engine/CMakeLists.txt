@@ -19,7 +19,9 @@
 #   poles      → model, optim  receptance partial pole placement, LMI regions (thesis B ch. 6)
 #   hybrid     → model, optim, lti  hybrid (passive + active) eigenstructure assignment: allowable
 #                             subspaces, rank minimization, second-order partial assignment (ch. 7)
-#   study      → cso, io, assign, update, poles, hybrid   study types, settings, results
+#   piezo      → hybrid, poles   the piezo-actuated beam of ch. 8: model, added-mass design, modal
+#                             Kalman observer, sampled closed loop
+#   study      → cso, io, assign, update, poles, hybrid, piezo   study types, settings, results
 #
 # The ew_engine_domain(NAME DEPENDENCIES...) lines below are the graph. Dependencies are
 # transitive (PUBLIC), so each domain sees everything below it. Every target has engine/ as its
@@ -57,7 +59,8 @@ ew_engine_domain(assign structure modal model lti optim)
 ew_engine_domain(update model optim)
 ew_engine_domain(poles model optim)
 ew_engine_domain(hybrid model optim lti)
-ew_engine_domain(study cso io assign update poles hybrid)
+ew_engine_domain(piezo hybrid poles)
+ew_engine_domain(study cso io assign update poles hybrid piezo)
 
 # Third-party libraries where they are used. core/versions.cc reports the versions of Eigen,
 # Spectra, nlohmann_json, NLopt and Ipopt, so core sees their headers.
