@@ -128,8 +128,9 @@ ModalObserver DesignObserver(const PiezoPlant& plant, const ObserverOptions& o) 
   ob.C = MatrixXd::Zero(2, 2 * r);
   ob.C.row(0).tail(r) = plant.c_curv.transpose() * ob.phi;
   ob.C.row(1).head(r) = plant.c_vel.transpose() * ob.phi;
-  MatrixXd W = MatrixXd::Zero(2 * r, 2 * r);
-  W.topLeftCorner(r, r).diagonal().setConstant(o.process_std * o.process_std);
+  VectorXd wd(2 * r);
+  wd << VectorXd::Ones(r), w.cwiseAbs2().cwiseInverse();
+  const MatrixXd W = MatrixXd((o.process_std * o.process_std * wd).asDiagonal());
   MatrixXd R = MatrixXd::Zero(2, 2);
   R(0, 0) = o.h * o.curvature_std * o.curvature_std;
   R(1, 1) = o.h * o.velocity_std * o.velocity_std;
@@ -169,7 +170,18 @@ SampledLoop BuildSampledLoop(const PiezoPlant& plant, const ModalObserver& obs, 
   const Eigen::VectorXcd rho = s.Ad.eigenvalues();
   s.poles.resize(rho.size());
   for (long i = 0; i < rho.size(); ++i) s.poles[i] = std::log(rho[i]) / h;
+  s.h = h;
   return s;
+}
+
+double PoleShapeCosine(const SampledLoop& loop, std::complex<double> target, const VectorXd& desired, long dofs) {
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(loop.Ad.cast<std::complex<double>>());
+  long best = 0;
+  for (long i = 0; i < es.eigenvalues().size(); ++i)
+    if (std::abs(std::log(es.eigenvalues()[i]) / loop.h - target) < std::abs(std::log(es.eigenvalues()[best]) / loop.h - target))
+      best = i;
+  const Eigen::VectorXcd q = es.eigenvectors().col(best).segment(dofs, dofs);  // the u part of {u̇; u}
+  return std::abs(q.dot(desired.cast<std::complex<double>>())) / (q.norm() * desired.norm());
 }
 
 Simulation Simulate(const PiezoPlant& plant, const ModalObserver& obs, const VectorXd& f, const VectorXd& g,

@@ -7,8 +7,10 @@
 // Observer (8.12): ż = A_R z + B_R u + E_R ẍ + L (y − C_R z); the slip-table acceleration ẍ is
 // measured (B&K 4508 in §8.7) and fed to the observer. Outputs y = {ε (8.7), ż_node}.
 //
-// Kalman gain (§8.5): the noise covariances are not printed. Process noise w enters the modal
-// accelerations (G = [I_r; 0]) with intensity Q = q² I_r; the sensors are sampled every h with
+// Kalman gain (§8.5): the noise covariances are not printed. Process noise enters every modal
+// state with intensity W = q² diag(I_r, Ω_r⁻²) (equal shares of modal energy: with noise on the
+// accelerations only, G = [I_r; 0], mode 1 splits into a pole at −0.05 rad/s and one at −2e5
+// rad/s, far outside RK4's stability at 1 ms, |λh| < 2.78); the sensors are sampled every h with
 // standard deviations σ_ε, σ_v, i.e. intensities R = h diag(σ_ε², σ_v²). Stationary filter Riccati
 // equation A P + P Aᵀ + G Q Gᵀ − P Cᵀ R⁻¹ C P = 0, L = P Cᵀ R⁻¹, solved by Newton–Kleinman from
 // L_0 = 0 (A_R is stable: Rayleigh damping), each step one Lyapunov equation by Kronecker products
@@ -46,7 +48,7 @@ MatrixXd SolveLyapunov(const MatrixXd& A, const MatrixXd& W);
 
 struct ObserverOptions {
   int modes = 3;                  // retained modes (§8.5: the 3 lowest)
-  double process_std = 1.0;       // q: intensity of the modal-acceleration noise [sqrt(kg) m/s^2 /sqrt(Hz)]
+  double process_std = 1e-4;      // q of W = q² diag(I_r, Ω_r⁻²) (modal units, per sqrt(Hz))
   double curvature_std = 5e-4;    // σ_ε [1/m] per sample (≈ 1 µstrain at h/2 = 2 mm)
   double velocity_std = 1e-4;     // σ_v [m/s] per sample
   double h = 1e-3;                // s, sample time (§8.7)
@@ -90,9 +92,14 @@ struct Simulation {
 struct SampledLoop {
   MatrixXd Ad, Bd;
   Eigen::VectorXcd poles;  // log(eig(Ad)) / h
+  double h = 0;
 };
 SampledLoop BuildSampledLoop(const PiezoPlant& plant, const ModalObserver& obs, const VectorXd& f,
                              const VectorXd& g, double h, bool control);
+
+/// The cosine between the desired shape and the displacement part of the loop's eigenvector whose
+/// pole is nearest `target` (the shape the controlled beam actually vibrates in at that pole).
+double PoleShapeCosine(const SampledLoop& loop, std::complex<double> target, const VectorXd& desired, long dofs);
 
 Simulation Simulate(const PiezoPlant& plant, const ModalObserver& obs, const VectorXd& f, const VectorXd& g,
                     const ObserverOptions& noise, const SimulationOptions& o);

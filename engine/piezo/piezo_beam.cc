@@ -217,10 +217,15 @@ MassDesignResult DesignAddedMasses(const PiezoBeamSpec& spec, const VectorXd& de
 }
 
 ActiveAssignment AssignPole(const PiezoPlant& plant, const VectorXd& desired, double omega, double zeta,
-                            double free_alpha) {
+                            double free_alpha, int modes) {
   ActiveAssignment a;
+  if (modes < 1 || modes > plant.dofs())
+    throw InputError("observer.modes", "1.." + std::to_string(plant.dofs()), std::to_string(modes));
   a.target = omega * std::complex<double>(-zeta, std::sqrt(std::max(0.0, 1 - zeta * zeta)));
-  poles::SecondOrderSystem sys{plant.M, plant.C, plant.K, plant.b};
+  const Modes m = UndampedModes(plant.M, plant.K);
+  const MatrixXd phi = m.phi.leftCols(modes);
+  poles::SecondOrderSystem sys{MatrixXd::Identity(modes, modes), phi.transpose() * plant.C * phi,
+                               phi.transpose() * plant.K * phi, phi.transpose() * plant.b};
   poles::CVec targets(2);
   targets << a.target, std::conj(a.target);
   poles::RegionSpec region;
@@ -229,13 +234,21 @@ ActiveAssignment AssignPole(const PiezoPlant& plant, const VectorXd& desired, do
   a.ok = pr.ok;
   a.message = pr.message;
   if (!pr.ok) return a;
-  a.f = pr.f;
-  a.g = pr.g;
-  a.closed_loop = pr.closed_loop;
+  a.f = plant.M * phi * pr.f;
+  a.g = plant.M * phi * pr.g;
+  a.reduced_closed_loop = pr.closed_loop;
   a.residual = pr.assigned_residual_max;
+  // The full model (2N states) under the same feedback: u = −fᵀu̇ − gᵀu.
+  const long n = plant.dofs();
+  const Eigen::PartialPivLU<MatrixXd> lu(plant.M);
+  MatrixXd A = MatrixXd::Zero(2 * n, 2 * n);
+  A.topLeftCorner(n, n) = -lu.solve(plant.C + plant.b * a.f.transpose());
+  A.topRightCorner(n, n) = -lu.solve(plant.K + plant.b * a.g.transpose());
+  A.bottomLeftCorner(n, n).setIdentity();
+  a.closed_loop = poles::BalancedEigenvalues(A);
   a.max_real = -std::numeric_limits<double>::infinity();
-  for (long i = 0; i < pr.closed_loop.size(); ++i) a.max_real = std::max(a.max_real, pr.closed_loop[i].real());
-  Eigen::VectorXcd t = poles::ReceptanceTimesB(sys, a.target);
+  for (long i = 0; i < a.closed_loop.size(); ++i) a.max_real = std::max(a.max_real, a.closed_loop[i].real());
+  const Eigen::VectorXcd t = phi.cast<std::complex<double>>() * poles::ReceptanceTimesB(sys, a.target);
   a.eigenvector = t / t.norm();
   a.cosine = std::abs(a.eigenvector.dot(desired.cast<std::complex<double>>())) / desired.norm();
   return a;

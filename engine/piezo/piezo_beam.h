@@ -132,20 +132,24 @@ MassDesignResult DesignAddedMasses(const PiezoBeamSpec& spec, const VectorXd& de
                                    const MassDesignOptions& options, const std::string& prefix);
 
 /// Active step: the pole pair μ = ω(−ζ ± i√(1−ζ²)) by receptance pole placement (engine/poles,
-/// one input), free poles in Re(s) < −free_alpha.
+/// one input), free poles in Re(s) < −free_alpha, on the model the controller has: the `modes`
+/// lowest modes (the observer's, §8.5), M_R = I, C_R = diag(α + βω²), K_R = diag(ω²), b_R = Φ_Rᵀb.
+/// The nodal gains are f = M Φ_R f_R, g = M Φ_R g_R, so that fᵀ(Φ_R η̇) = f_Rᵀη̇ on the estimate
+/// (8.13). (On all 32 states the minimum-norm gain puts free poles at Re ≈ +1e7.)
 struct ActiveAssignment {
   bool ok = false;
   std::string message;
   std::complex<double> target;
   VectorXd f, g;                 // u = −fᵀu̇ − gᵀu (volts)
-  Eigen::VectorXcd closed_loop;  // 2N state-feedback closed-loop poles
-  Eigen::VectorXcd eigenvector;  // t = H(μ) b, normalized
-  double cosine = 0.0;           // |tᴴu_d| / (‖t‖‖u_d‖)
+  Eigen::VectorXcd closed_loop;  // 2N poles of the full model with this state feedback
+  Eigen::VectorXcd reduced_closed_loop;  // 2r poles of the reduced model with it
+  Eigen::VectorXcd eigenvector;  // Φ_R t_R, t_R = H_R(μ) b_R, normalized
+  double cosine = 0.0;           // |tᴴu_d| / (‖t‖‖u_d‖) of that eigenvector
   double residual = 0.0;         // largest relative characteristic residual
   double max_real = 0.0;         // largest Re of the closed-loop poles
 };
 ActiveAssignment AssignPole(const PiezoPlant& plant, const VectorXd& desired, double omega, double zeta,
-                            double free_alpha);
+                            double free_alpha, int modes);
 
 /// Hermite interpolation of the deflection of a nodal vector (free dofs) on `per_element` points
 /// per element (clamped node 0 included): {x, z}.

@@ -48,7 +48,7 @@ const SettingsSchema& Schema() {
     s.Add("velocity_node", SettingKind::kInteger).Range(1, 1e6).Default(8).Doc("node measured by the laser vibrometer").Ref("thesis B §8.5");
     s.Add("observer", SettingKind::kObject).Doc("reduced modal Kalman observer").Ref("thesis B §8.5");
     s.Add("observer.modes", SettingKind::kInteger).Range(1, 1e6).Default(3).Doc("retained modes");
-    s.Add("observer.process_std", SettingKind::kPositive).Default(1.0).Doc("intensity q of the modal-acceleration noise, Q = q^2 I");
+    s.Add("observer.process_std", SettingKind::kPositive).Default(1e-4).Doc("process noise q: W = q^2 diag(I, Omega^-2) on the modal states");
     s.Add("observer.curvature_std", SettingKind::kPositive).Unit("1/m").Default(5e-4).Doc("strain-gauge curvature noise per sample");
     s.Add("observer.velocity_std", SettingKind::kPositive).Unit("m/s").Default(1e-4).Doc("vibrometer noise per sample");
     s.Add("observer.noise_scales", SettingKind::kNumbers).Default(io::Json::array({0.01, 1.0, 100.0}))
@@ -254,7 +254,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   }
 
   control.Report(0.4, "active assignment of the pole (receptance method, one input)");
-  const piezo::ActiveAssignment act = piezo::AssignPole(plant, u.desired, u.omega, u.zeta, u.free_alpha);
+  const piezo::ActiveAssignment act = piezo::AssignPole(plant, u.desired, u.omega, u.zeta, u.free_alpha, u.observer.modes);
   r.log.push_back("pole placement: " + act.message);
   if (!act.ok) {
     r.status = StudyStatus::kError;
@@ -282,6 +282,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   r.Set("closed_loop_pole_hz", std::abs(cl) / kTwoPi);
   r.Set("closed_loop_pole_damping", -cl.real() / std::abs(cl));
   r.Set("closed_loop_max_real", MaxRealPart(loop.poles));
+  r.Set("cos_closed_loop", piezo::PoleShapeCosine(loop, act.target, u.desired, plant.dofs()));
   const piezo::Simulation sim_on = piezo::Simulate(plant, obs, act.f, act.g, u.observer, u.sim);
   piezo::SimulationOptions off = u.sim;
   off.control = false;
@@ -293,7 +294,7 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
 
   control.Report(0.8, "noise covariances, FRFs, figures");
   Table noise;
-  noise.columns = {"scale_Q_over_R", "process_std", "slowest_observer_pole_re", "fastest_observer_pole_hz", "observer_error_rms",
+  noise.columns = {"scale_W_over_R", "process_std", "slowest_observer_pole_re", "fastest_observer_pole_hz", "observer_error_rms",
                    "error_decay", "closed_loop_pole_hz"};
   for (double f : u.noise_scales) {
     piezo::ObserverOptions o = u.observer;
