@@ -211,9 +211,12 @@ Simulation Simulate(const PiezoPlant& plant, const ModalObserver& obs, const Vec
     double u = 0;
     if (o.control) u = -(f.dot(obs.phi * z.head(r)) + g.dot(obs.phi * z.tail(r)));
     const VectorXd ztrue_v = PhiTM * x.head(n), ztrue_q = PhiTM * x.tail(n);
-    double e2 = 0;
-    for (long i = 0; i < r; ++i)
+    double e2 = 0, n2 = 0;
+    for (long i = 0; i < r; ++i) {
       e2 += std::pow(ztrue_v[i] - z[i], 2) + std::pow(w[i] * (ztrue_q[i] - z[r + i]), 2);
+      n2 += std::pow(ztrue_v[i], 2) + std::pow(w[i] * ztrue_q[i], 2);
+    }
+    out.state_norm.push_back(std::sqrt(n2));
     out.t.push_back(t);
     out.curvature.push_back(y[0]);
     out.curvature_hat.push_back(yh[0]);
@@ -231,13 +234,16 @@ Simulation Simulate(const PiezoPlant& plant, const ModalObserver& obs, const Vec
     }
   }
   const size_t half = out.t.size() / 2;
-  double se = 0, sy = 0, st = 0;
+  double se = 0, sy = 0, st = 0, sz = 0, szn = 0;
   for (size_t k = half; k < out.t.size(); ++k) {
     se += std::pow(out.curvature[k] - out.curvature_hat[k], 2);
     sy += std::pow(out.curvature[k], 2);
     st += std::pow(out.tip[k], 2);
+    sz += std::pow(out.error_norm[k], 2);
+    szn += std::pow(out.state_norm[k], 2);
   }
-  out.observer_error_rms = sy > 0 ? std::sqrt(se / sy) : 0.0;
+  out.curvature_error_rms = sy > 0 ? std::sqrt(se / sy) : 0.0;
+  out.observer_error_rms = szn > 0 ? std::sqrt(sz / szn) : 0.0;
   out.tip_rms = std::sqrt(st / static_cast<double>(out.t.size() - half));
   const size_t tenth = out.t.size() - out.t.size() / 10;
   double tail = 0;

@@ -48,7 +48,7 @@ MatrixXd SolveLyapunov(const MatrixXd& A, const MatrixXd& W);
 
 struct ObserverOptions {
   int modes = 3;                  // retained modes (§8.5: the 3 lowest)
-  double process_std = 1e-4;      // q of W = q² diag(I_r, Ω_r⁻²) (modal units, per sqrt(Hz))
+  double process_std = 3e-5;      // q of W = q² diag(I_r, Ω_r⁻²) (modal units, per sqrt(Hz))
   double curvature_std = 5e-4;    // σ_ε [1/m] per sample (≈ 1 µstrain at h/2 = 2 mm)
   double velocity_std = 1e-4;     // σ_v [m/s] per sample
   double h = 1e-3;                // s, sample time (§8.7)
@@ -82,8 +82,13 @@ struct SimulationOptions {
 struct Simulation {
   std::vector<double> t;
   std::vector<double> curvature, curvature_hat, velocity, velocity_hat, tip, voltage;
-  std::vector<double> error_norm;  // ‖z_true − ẑ‖ in the retained modes (z_true = modal projection)
-  double observer_error_rms = 0.0; // RMS of (ε − ε̂) / RMS of ε over the second half
+  // Modal energy norms in the retained modes, z_true = {Φ_RᵀM u̇; Φ_RᵀM u}:
+  // ‖z‖_E² = Σ η̇_i² + ω_i² η_i² (twice the modal energy).
+  std::vector<double> error_norm;  // ‖z_true − ẑ‖_E
+  std::vector<double> state_norm;  // ‖z_true‖_E
+  double observer_error_rms = 0.0;  // RMS ‖z_true − ẑ‖_E / RMS ‖z_true‖_E over the second half
+  double curvature_error_rms = 0.0; // RMS (ε − ε̂) / RMS ε over the second half (includes the
+                                    // truncated modes' curvature, which the observer cannot see)
   double error_decay = 0.0;        // mean error norm of the last tenth / of the first sample
   double tip_rms = 0.0;            // m, second half
 };

@@ -182,7 +182,9 @@ MassDesignResult DesignAddedMasses(const PiezoBeamSpec& spec, const VectorXd& de
   optim::Problem prob;
   prob.AddVariable("m1", o.lower, o.upper);
   prob.AddVariable("m2", o.lower, o.upper);
-  prob.AddCost("-cos", [&](const optim::Vec& x) { return -cosine(x).cosine; });
+  // Clamped: a backend may evaluate a hair outside the bounds (Ipopt's bound relaxation), and a
+  // negative lumped mass is refused by the beam model.
+  prob.AddCost("-cos", [&](const optim::Vec& x) { return -cosine(x.cwiseMax(o.lower).cwiseMin(o.upper)).cosine; });
   std::unique_ptr<optim::Solver> solver;
   std::string why;
   if (o.solver == "auto") solver = optim::ChooseSolver(prob, &why);

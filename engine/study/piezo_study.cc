@@ -48,10 +48,10 @@ const SettingsSchema& Schema() {
     s.Add("velocity_node", SettingKind::kInteger).Range(1, 1e6).Default(8).Doc("node measured by the laser vibrometer").Ref("thesis B §8.5");
     s.Add("observer", SettingKind::kObject).Doc("reduced modal Kalman observer").Ref("thesis B §8.5");
     s.Add("observer.modes", SettingKind::kInteger).Range(1, 1e6).Default(3).Doc("retained modes");
-    s.Add("observer.process_std", SettingKind::kPositive).Default(1e-4).Doc("process noise q: W = q^2 diag(I, Omega^-2) on the modal states");
+    s.Add("observer.process_std", SettingKind::kPositive).Default(3e-5).Doc("process noise q: W = q^2 diag(I, Omega^-2) on the modal states");
     s.Add("observer.curvature_std", SettingKind::kPositive).Unit("1/m").Default(5e-4).Doc("strain-gauge curvature noise per sample");
     s.Add("observer.velocity_std", SettingKind::kPositive).Unit("m/s").Default(1e-4).Doc("vibrometer noise per sample");
-    s.Add("observer.noise_scales", SettingKind::kNumbers).Default(io::Json::array({0.01, 1.0, 100.0}))
+    s.Add("observer.noise_scales", SettingKind::kNumbers).Default(io::Json::array({0.1, 1.0, 10.0}))
         .Doc("factors on Q/R for the table of their effect (observer poles, estimation error)");
     s.Add("simulation", SettingKind::kObject).Doc("sampled closed loop (1 ms, RK4 observer)").Ref("thesis B §8.7");
     s.Add("simulation.h", SettingKind::kPositive).Unit("s").Default(1e-3).Doc("sample time");
@@ -288,28 +288,34 @@ StudyResult Run(const io::Project& p, const StudySpec& study, const RunControl& 
   off.control = false;
   const piezo::Simulation sim_off = piezo::Simulate(plant, obs, act.f, act.g, u.observer, off);
   r.Set("observer_error_rms", sim_on.observer_error_rms);
-  r.Set("observer_error_decay", sim_on.error_decay);
+  r.Set("curvature_error_rms", sim_on.curvature_error_rms);
+  {
+    piezo::SimulationOptions fd = u.sim;  // initial error only: no excitation, no noise
+    fd.excitation_amplitude = 0;
+    fd.noise = false;
+    r.Set("observer_error_decay", piezo::Simulate(plant, obs, act.f, act.g, u.observer, fd).error_decay);
+  }
   r.Set("tip_rms_open_mm", 1e3 * sim_off.tip_rms);
   r.Set("tip_rms_closed_mm", 1e3 * sim_on.tip_rms);
 
   control.Report(0.8, "noise covariances, FRFs, figures");
   Table noise;
   noise.columns = {"scale_W_over_R", "process_std", "slowest_observer_pole_re", "fastest_observer_pole_hz", "observer_error_rms",
-                   "error_decay", "closed_loop_pole_hz"};
+                   "curvature_error_rms", "closed_loop_pole_hz", "closed_loop_max_real"};
   for (double f : u.noise_scales) {
     piezo::ObserverOptions o = u.observer;
     o.process_std *= std::sqrt(f);
     const piezo::ModalObserver ob = piezo::DesignObserver(plant, o);
     if (!ob.ok) {
-      noise.rows.push_back({f, o.process_std, "-", "-", "-", "-", ob.message});
+      noise.rows.push_back({f, o.process_std, "-", "-", "-", "-", "-", ob.message});
       continue;
     }
     double slow = -INFINITY, fast = 0;
     for (long i = 0; i < ob.poles.size(); ++i) slow = std::max(slow, ob.poles[i].real()), fast = std::max(fast, std::abs(ob.poles[i]) / kTwoPi);
     const piezo::Simulation sm = piezo::Simulate(plant, ob, act.f, act.g, o, u.sim);
     const piezo::SampledLoop lp = piezo::BuildSampledLoop(plant, ob, act.f, act.g, u.sim.h, true);
-    noise.rows.push_back({f, o.process_std, slow, fast, sm.observer_error_rms, sm.error_decay,
-                          std::abs(Nearest(lp.poles, act.target)) / kTwoPi});
+    noise.rows.push_back({f, o.process_std, slow, fast, sm.observer_error_rms, sm.curvature_error_rms,
+                          std::abs(Nearest(lp.poles, act.target)) / kTwoPi, MaxRealPart(lp.poles)});
   }
   r.tables.emplace_back("observer_noise", std::move(noise));
 

@@ -96,7 +96,10 @@ TEST(PiezoLoop, AssignedPoleStateFeedbackAndWithObserver) {
     if (std::abs(loop.poles[i] - a.target) < std::abs(nearest - a.target)) nearest = loop.poles[i];
   }
   EXPECT_LT(max_re, 0.0);  // stable with the observer in the loop
-  EXPECT_NEAR(std::abs(nearest) / (2 * M_PI), 50.0, 0.5);
+  // The observer's 3-mode model is not the plant (observation spill-over of modes 4-16 through
+  // L): the pole assigned at 50 Hz sits at 49.15 Hz in the sampled loop (q = 3e-5).
+  EXPECT_NEAR(std::abs(nearest) / (2 * M_PI), 50.0, 1.0);
+  EXPECT_NEAR(std::abs(nearest) / (2 * M_PI), 49.15, 0.02);
 }
 
 TEST(PiezoLoop, RiccatiSolverOnAKnownCase) {
@@ -121,14 +124,19 @@ TEST(PiezoLoop, ObserverErrorDecaysAndControlReducesTheTip) {
   ASSERT_TRUE(obs.ok);
   piezo::SimulationOptions so;
   so.duration = 0.5;
+  so.excitation_amplitude = 0;  // the initial error alone: plant in its first mode (1 mm tip), observer at 0
+  so.noise = false;
   const piezo::Simulation on = piezo::Simulate(D().plant, obs, a.f, a.g, oo, so);
   ASSERT_EQ(on.t.size(), 501u);
-  EXPECT_LT(on.error_decay, 0.05);       // initial error (the plant's first mode, 1 mm at the tip) gone
-  EXPECT_LT(on.observer_error_rms, 0.1); // strain-gauge estimate within 10 % RMS
+  EXPECT_LT(on.error_decay, 0.01);
   so.control = false;
-  const piezo::Simulation off = piezo::Simulate(D().plant, obs, a.f, a.g, oo, so);
-  EXPECT_LT(off.error_decay, 0.05);
-  for (double v : on.voltage) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LT(piezo::Simulate(D().plant, obs, a.f, a.g, oo, so).error_decay, 0.05);
+  // Under base excitation with sensor noise the retained modes are estimated within 10 % RMS.
+  so = {};
+  so.duration = 0.5;
+  const piezo::Simulation ex = piezo::Simulate(D().plant, obs, a.f, a.g, oo, so);
+  EXPECT_LT(ex.observer_error_rms, 0.1);
+  for (double v : ex.voltage) EXPECT_TRUE(std::isfinite(v));
 }
 
 }  // namespace

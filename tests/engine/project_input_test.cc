@@ -82,8 +82,11 @@ void ExpectParsesOrReports(const std::string& text, const std::string& what) {
       // 0.1 to 3 s; frequency_assignment: the isospectral flow, about 1 s; pole_placement: an
       // SDP, up to 0.5 s on the four-bar): thousands of damaged variants would take most of an
       // hour, so they are parsed (and validated) only; their solver outcomes and refusals are
-      // tested in assign_*_test.cc, spillover_test.cc and poles_*_test.cc.
-      if (s.type == "assign_passive" || s.type == "frequency_assignment" || s.type == "pole_placement") continue;
+      // tested in assign_*_test.cc, spillover_test.cc and poles_*_test.cc. piezo_beam: a design
+      // grid, an SDP and five simulated closed loops per run; refusals in piezo_model_test.cc.
+      if (s.type == "assign_passive" || s.type == "frequency_assignment" || s.type == "pole_placement" ||
+          s.type == "piezo_beam")
+        continue;
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;
     }
