@@ -59,8 +59,10 @@ TEST(PiezoModel, ActuatorBaseInputAndRayleigh) {
   VectorXd S = VectorXd::Zero(16);
   for (int n = 1; n <= 8; ++n) S[piezo::PiezoPlant::W(n)] = 1;
   EXPECT_NEAR((p.MS - p.M * S).norm(), 0.0, 1e-15);
-  EXPECT_GT(S.dot(p.MS), 0.19);   // ρA L + patch = 0.384·0.495 + 0.0073 kg, less the clamp's share
-  EXPECT_LT(S.dot(p.MS), 0.198);
+  // ρA L + the patch (7.2 g over 61 mm, smeared on 61.875 mm) less the clamped node's share of
+  // element 1 (consistent mass: 1 − 156/420 of it).
+  const double l = 0.495 / 8;
+  EXPECT_NEAR(S.dot(p.MS), 0.384 * 0.495 + 0.0072 * l / 0.061 - 0.384 * l * 264 / 420, 1e-9);
   EXPECT_NEAR((p.C - 1.05 * p.M - 25e-6 * p.K).norm(), 0.0, 1e-12 * p.C.norm());
 }
 
