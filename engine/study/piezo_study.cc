@@ -52,7 +52,7 @@ const SettingsSchema& Schema() {
     s.Add("observer.curvature_std", SettingKind::kPositive).Unit("1/m").Default(5e-4).Doc("strain-gauge curvature noise per sample");
     s.Add("observer.velocity_std", SettingKind::kPositive).Unit("m/s").Default(1e-4).Doc("vibrometer noise per sample");
     s.Add("observer.noise_scales", SettingKind::kNumbers).Default(io::Json::array({0.1, 1.0, 10.0}))
-        .Doc("factors on Q/R for the table of their effect (observer poles, estimation error)");
+        .Doc("factors on W/R for the table of their effect (observer poles, estimation error, closed-loop pole)");
     s.Add("simulation", SettingKind::kObject).Doc("sampled closed loop (1 ms, RK4 observer)").Ref("thesis B §8.7");
     s.Add("simulation.h", SettingKind::kPositive).Unit("s").Default(1e-3).Doc("sample time");
     s.Add("simulation.duration", SettingKind::kPositive).Unit("s").Default(1.0).Doc("simulated time");
