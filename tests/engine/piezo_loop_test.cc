@@ -116,7 +116,7 @@ TEST(PiezoLoop, RiccatiSolverOnAKnownCase) {
   EXPECT_FALSE(piezo::SolveFilterRiccati(A, C, W, R).ok);
 }
 
-TEST(PiezoLoop, ObserverErrorDecaysAndControlReducesTheTip) {
+TEST(PiezoLoop, ObserverErrorDecaysAndStaysSmallUnderExcitation) {
   const piezo::ActiveAssignment a = piezo::AssignPole(D().plant, D().desired, kOmega, 0.01, 0.25, 3);
   ASSERT_TRUE(a.ok) << a.message;
   const piezo::ObserverOptions oo;
