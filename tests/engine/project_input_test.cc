@@ -83,9 +83,10 @@ void ExpectParsesOrReports(const std::string& text, const std::string& what) {
       // SDP, up to 0.5 s on the four-bar): thousands of damaged variants would take most of an
       // hour, so they are parsed (and validated) only; their solver outcomes and refusals are
       // tested in assign_*_test.cc, spillover_test.cc and poles_*_test.cc. hybrid_sweep: 60
-      // rank minimizations (about 75 s; hybrid_*_test.cc).
+      // rank minimizations (about 75 s; hybrid_*_test.cc). piezo_beam: a design grid, an SDP and
+      // five simulated closed loops per run; refusals in piezo_model_test.cc.
       if (s.type == "assign_passive" || s.type == "frequency_assignment" || s.type == "pole_placement" ||
-          s.type == "hybrid_sweep")
+          s.type == "hybrid_sweep" || s.type == "piezo_beam")
         continue;
       StudyResult r = RunStudy(p, s, {});
       EXPECT_TRUE(r.status == StudyStatus::kOk || !r.message.empty()) << what;
