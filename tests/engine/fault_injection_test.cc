@@ -17,6 +17,7 @@
 
 #include "core/fault_injection.h"
 #include "io/project.h"
+#include "study/backend_needs.h"
 #include "study/study.h"
 #include "support/paths.h"
 
@@ -152,6 +153,13 @@ std::string OneLine(std::string s, size_t max = 150) {
 void RunAll(const std::string& example, const io::Json& doc, bool once_in_the_middle = true) {
   const io::Project parsed = ew::ParseProject(doc.dump(), example + ".json");
   for (const auto& study : parsed.studies) {
+    // A study that names a backend this build lacks (Ipopt in the WASM build) cannot reach its
+    // solver; the engine says so before it runs (study/backend_needs.h, BackendNeeds.*).
+    if (const auto missing = FindMissingBackend(study)) {
+      std::cout << "| " << example << " / " << study.name << " | (" << missing->backend
+                << ": " << missing->reason << ") | skipped |\n";
+      continue;
+    }
     // A fresh project per run: a structural model's modes are computed once per project.
     const io::Project p = ew::ParseProject(doc.dump(), example + ".json");
     // Baseline: count the hooks this study reaches (armed with no fault).
@@ -160,11 +168,6 @@ void RunAll(const std::string& example, const io::Json& doc, bool once_in_the_mi
     long calls[static_cast<int>(Site::kCount)];
     for (int s = 0; s < static_cast<int>(Site::kCount); ++s) calls[s] = fault::Calls(Site(s));
     fault::Disarm();
-    if (base.status == StudyStatus::kError &&
-        base.message.find("not compiled into this build") != std::string::npos) {
-      std::cout << "| " << example << " / " << study.name << " | (" << base.message << ") | skipped |\n";
-      continue;  // e.g. Ipopt in the WASM build
-    }
     const Outcome b = Check(base, false);
     EXPECT_EQ(base.status, StudyStatus::kOk) << example << "/" << study.name << ": " << base.message;
     EXPECT_EQ(b.problem, "") << example << "/" << study.name;
